@@ -13,6 +13,12 @@ use spinmodes::api::request::FrequencyRequest;
 use spinmodes::api::{AppState, app};
 use spinmodes::cache::ModelCache;
 
+/// mimalloc instead of the system allocator: a request allocates and frees many small buffers
+/// (request, response, JSON), and glibc's malloc was 8 % of the server's time under load
+/// (bench/README.md).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 #[derive(Parser)]
 #[command(
     name = "spinmodes",
