@@ -210,8 +210,8 @@ impl ModalSystem {
             .collect()
     }
 
-    /// Eigenvalues only (no shapes): `A = ν K̄' + γ² B` per speed into a reused buffer, the
-    /// lowest `k` by [`tridiagonal::lowest_eigenvalues_pair`], two speeds at a time.
+    /// Eigenvalues only (no shapes): `A = ν K̄' + γ² B` per speed, the lowest `k` by a
+    /// [`tridiagonal::Batch`], [`tridiagonal::LANES`] speeds at a time.
     fn lowest_eigenvalues(
         &self,
         problem: &Problem,
@@ -220,74 +220,45 @@ impl ModalSystem {
     ) -> Result<Vec<SpeedSolution>, ModelError> {
         let n = self.dofs();
         let s = problem.bending.softening();
-        // Per request: B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ', so that a speed costs A = ν K̄' + γ² B.
+        // Per request, row-major lower triangles: K̄' and B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'.
         let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
-        let stiffening = Mat::from_fn(n, n, |i, j| {
-            problem.hub_ratio * self.hub_stiffening[(i, j)]
-                + self.spin_stiffening[(i, j)]
-                + tip * self.slope_gram[(i, j)]
-        });
-        let fill = |buffer: &mut [f64], gamma: f64| {
-            let g2 = gamma * gamma;
-            for i in 0..n {
-                for j in 0..=i {
-                    buffer[i * n + j] =
-                        problem.nu * self.stiffness[(i, j)] + g2 * stiffening[(i, j)];
-                }
+        let (mut stiffness, mut stiffening) = (vec![0.0; n * n], vec![0.0; n * n]);
+        for i in 0..n {
+            for j in 0..=i {
+                stiffness[i * n + j] = self.stiffness[(i, j)];
+                stiffening[i * n + j] = problem.hub_ratio * self.hub_stiffening[(i, j)]
+                    + self.spin_stiffening[(i, j)]
+                    + tip * self.slope_gram[(i, j)];
             }
-        };
-        let solution = |gamma: f64, values: &[f64]| SpeedSolution {
-            speed_ratio: gamma,
-            modes: values
-                .iter()
-                .take(k)
-                .map(|&lambda| Mode {
-                    eigenvalue: lambda - s * gamma * gamma,
-                    shape: None,
-                })
-                .collect(),
-        };
-        let failed = |gamma: f64| {
-            ModelError::EigenSolverFailed(format!(
-                "the QL iteration did not converge at speed ratio {gamma}"
-            ))
-        };
-        let (mut a, mut b) = (vec![0.0; n * n], vec![0.0; n * n]);
-        let (mut va, mut vb) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        let (mut wa, mut wb) = (
-            tridiagonal::Workspace::default(),
-            tridiagonal::Workspace::default(),
-        );
+        }
+        let mut batch = tridiagonal::Batch::new(n);
+        let mut values: Vec<Vec<f64>> = (0..tridiagonal::LANES)
+            .map(|_| Vec::with_capacity(n))
+            .collect();
+        let mut squares = [0.0; tridiagonal::LANES];
         let mut out = Vec::with_capacity(speed_ratios.len());
-        for pair in speed_ratios.chunks(2) {
-            match *pair {
-                [ga, gb] => {
-                    fill(&mut a, ga);
-                    fill(&mut b, gb);
-                    let (ok_a, ok_b) = tridiagonal::lowest_eigenvalues_pair(
-                        (&mut a, &mut b),
-                        n,
-                        k,
-                        (&mut va, &mut vb),
-                        (&mut wa, &mut wb),
-                    );
-                    if !ok_a {
-                        return Err(failed(ga));
-                    }
-                    if !ok_b {
-                        return Err(failed(gb));
-                    }
-                    out.push(solution(ga, &va));
-                    out.push(solution(gb, &vb));
+        for chunk in speed_ratios.chunks(tridiagonal::LANES) {
+            for (t, gamma) in squares.iter_mut().zip(chunk) {
+                *t = gamma * gamma;
+            }
+            batch.fill_linear(&stiffness, problem.nu, &stiffening, &squares[..chunk.len()]);
+            let ok = batch.lowest_eigenvalues(k, chunk.len(), &mut values);
+            for (lane, &gamma) in chunk.iter().enumerate() {
+                if !ok[lane] {
+                    return Err(ModelError::EigenSolverFailed(format!(
+                        "the QL iteration did not converge at speed ratio {gamma}"
+                    )));
                 }
-                [g] => {
-                    fill(&mut a, g);
-                    if !tridiagonal::lowest_eigenvalues(&mut a, n, k, &mut va, &mut wa) {
-                        return Err(failed(g));
-                    }
-                    out.push(solution(g, &va));
-                }
-                _ => unreachable!("chunks of two"),
+                out.push(SpeedSolution {
+                    speed_ratio: gamma,
+                    modes: values[lane]
+                        .iter()
+                        .map(|&lambda| Mode {
+                            eigenvalue: lambda - s * gamma * gamma,
+                            shape: None,
+                        })
+                        .collect(),
+                });
             }
         }
         Ok(out)

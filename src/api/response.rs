@@ -21,6 +21,24 @@ pub struct FrequencyResponse {
     pub reference: Option<ReferenceTable>,
 }
 
+impl FrequencyResponse {
+    /// About the size of the JSON encoding in bytes (a little over, for the default tables), to
+    /// size the output buffer once: 24 bytes per number, 160 per row for the names.
+    pub fn size_hint(&self) -> usize {
+        let rows = self
+            .tables
+            .iter()
+            .flat_map(|t| &t.rows)
+            .chain(self.reference.iter().flat_map(|r| &r.rows));
+        1024 + rows
+            .map(|row| {
+                let shapes: usize = row.mode_shapes.iter().flatten().map(Vec::len).sum();
+                160 + 24 * (3 + 4 * row.eigenvalues.len() + shapes)
+            })
+            .sum::<usize>()
+    }
+}
+
 /// A converged reference and how it was obtained.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ReferenceTable {

@@ -3,219 +3,366 @@
 //! with Wilkinson shifts, eigenvalues only.
 //!
 //! This is the textbook pair (Wilkinson and Reinsch's `tred2`/`tql1`), written for the sizes the
-//! dense path serves (a few to a few hundred DOFs) on a flat row-major buffer that the caller
-//! reuses across speeds, so that a speed costs no allocation. For such sizes a general-purpose
-//! solver's blocking and dispatch cost more than the arithmetic (issue 7: 20×20 in about a
-//! third of the time). Backward stable like any Householder/QL solver: the absolute error of
-//! each eigenvalue is a small multiple of `ε‖A‖`.
+//! dense path serves (a few to a few hundred DOFs) and for what the service asks of it: the
+//! lowest few eigenvalues of the same operator family `A(γ) = ν K̄' + γ² B` at several speeds.
+//! A [`Batch`] holds up to [`LANES`] matrices entry by entry (`[f64; LANES]` per entry), so that
+//! the Householder reduction runs on all of them at once, one SIMD lane per matrix (AVX2 where
+//! the processor has it, detected at run time by `pulp`; the same IEEE operations either way,
+//! no fused multiply-add, so the answers do not depend on the processor). The QL iterations are
+//! scalar (each matrix deflates at its own pace) and run interleaved, step by step: a step is a
+//! latency-bound chain of a square root and a division, and several independent chains share
+//! the time of one. Each matrix gets exactly the arithmetic it would get alone, so the answer
+//! for a speed does not depend on its lane or on the other speeds of the batch.
+//!
+//! Backward stable like any Householder/QL solver: the absolute error of each eigenvalue is a
+//! small multiple of `ε‖A‖`.
 
-/// Scratch space for [`symmetric_eigenvalues`] and [`lowest_eigenvalues`], reusable across
-/// calls.
+/// Matrices per [`Batch`] (one SIMD lane each).
+pub const LANES: usize = 8;
+
+/// One entry of the [`LANES`] matrices of a batch.
+pub type Lanes = [f64; LANES];
+
+#[inline(always)]
+fn lanes(f: impl Fn(usize) -> f64) -> Lanes {
+    std::array::from_fn(f)
+}
+
+#[inline(always)]
+fn add(a: Lanes, b: Lanes) -> Lanes {
+    lanes(|l| a[l] + b[l])
+}
+
+#[inline(always)]
+fn sub(a: Lanes, b: Lanes) -> Lanes {
+    lanes(|l| a[l] - b[l])
+}
+
+#[inline(always)]
+fn mul(a: Lanes, b: Lanes) -> Lanes {
+    lanes(|l| a[l] * b[l])
+}
+
+/// `1 / x`, or 0 where `x = 0` (a lane with nothing to reflect).
+#[inline(always)]
+fn reciprocal_or_zero(x: Lanes) -> Lanes {
+    lanes(|l| if x[l] == 0.0 { 0.0 } else { 1.0 / x[l] })
+}
+
+/// Up to [`LANES`] symmetric `n × n` matrices and the scratch space to find their lowest
+/// eigenvalues, reusable (no allocation after the first use at a size).
 #[derive(Debug, Clone, Default)]
-pub struct Workspace {
-    off_diagonal: Vec<f64>,
-    diagonal0: Vec<f64>,
-    off_diagonal0: Vec<f64>,
+pub struct Batch {
+    n: usize,
+    /// Row-major entries, `a[i * n + j][lane]`; only the lower triangle (`j ≤ i`) is read.
+    a: Vec<Lanes>,
+    diagonal: Vec<Lanes>,
+    off_diagonal: Vec<Lanes>,
+    lanes: [Tridiagonal; LANES],
+}
+
+/// One lane's tridiagonal, the QL iteration's working copy (the original stays in the batch's
+/// `diagonal` and `off_diagonal` for the Sturm check).
+#[derive(Debug, Clone, Default)]
+struct Tridiagonal {
+    d: Vec<f64>,
+    e: Vec<f64>,
+}
+
+impl Batch {
+    /// A batch of `n × n` matrices (entries zero).
+    pub fn new(n: usize) -> Self {
+        let mut batch = Self::default();
+        batch.resize(n);
+        batch
+    }
+
+    fn resize(&mut self, n: usize) {
+        self.n = n;
+        self.a.clear();
+        self.a.resize(n * n, [0.0; LANES]);
+        self.diagonal.resize(n, [0.0; LANES]);
+        self.off_diagonal.resize(n, [0.0; LANES]);
+    }
+
+    /// The matrix size `n`.
+    pub fn dofs(&self) -> usize {
+        self.n
+    }
+
+    /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
+    /// lower triangle is read; [`Batch::lowest_eigenvalues`] overwrites it.
+    pub fn entries_mut(&mut self) -> &mut [Lanes] {
+        &mut self.a
+    }
+
+    /// Sets matrix `lane` to `ν A₀ + t A₁` for each `t` of `parameters` (lane by lane; at most
+    /// [`LANES`]; lanes beyond them repeat the last), with `A₀`, `A₁` row-major `n × n` (lower
+    /// triangle read): the dense path's `A(γ) = ν K̄' + γ² B` with `t = γ²`.
+    pub fn fill_linear(&mut self, a0: &[f64], nu: f64, a1: &[f64], parameters: &[f64]) {
+        let n = self.n;
+        assert!(
+            a0.len() == n * n && a1.len() == n * n,
+            "matrices must be n × n"
+        );
+        assert!(
+            (1..=LANES).contains(&parameters.len()),
+            "1 to {LANES} parameters per batch"
+        );
+        let last = parameters[parameters.len() - 1];
+        let t = lanes(|l| parameters.get(l).copied().unwrap_or(last));
+        let a = &mut self.a;
+        pulp::Arch::new().dispatch(
+            #[inline(always)]
+            || {
+                for i in 0..n {
+                    for j in 0..=i {
+                        let (x0, x1) = (nu * a0[i * n + j], a1[i * n + j]);
+                        a[i * n + j] = lanes(|l| x0 + t[l] * x1);
+                    }
+                }
+            },
+        );
+    }
+
+    /// The lowest `k` eigenvalues (ascending) of the first `count` matrices into
+    /// `values[..count]`; returns per lane whether it succeeded (`false`: the matrix is not
+    /// finite, or the QL iteration did not converge in 60 sweeps per eigenvalue, not seen for
+    /// finite input). The entries are overwritten.
+    ///
+    /// The QL iteration deflates eigenvalues at the top of the tridiagonal, and for these
+    /// operators (the low modes dominate the leading rows after the reduction) the first `k` it
+    /// finds are almost always the lowest. That is checked, not assumed: a Sturm count of the
+    /// tridiagonal at the largest value found, plus a margin of the solver's own error, must be
+    /// exactly `k`; otherwise the iteration runs to the end and the lowest `k` of all are taken.
+    pub fn lowest_eigenvalues(
+        &mut self,
+        k: usize,
+        count: usize,
+        values: &mut [Vec<f64>],
+    ) -> [bool; LANES] {
+        let n = self.n;
+        assert!(k <= n, "k must not exceed n");
+        assert!(
+            count <= LANES && values.len() >= count,
+            "one output per matrix"
+        );
+        // x · 0 is NaN exactly when x is not finite.
+        let mut probe = [0.0; LANES];
+        for i in 0..n {
+            for x in &self.a[i * n..=i * n + i] {
+                probe = add(probe, mul(*x, [0.0; LANES]));
+            }
+        }
+        let mut ok: [bool; LANES] = std::array::from_fn(|l| l < count && probe[l] == 0.0);
+        if n == 0 {
+            values.iter_mut().take(count).for_each(Vec::clear);
+            return ok;
+        }
+        // Non-finite lanes are reduced too (their arithmetic stays in their lane) and dropped.
+        pulp::Arch::new().dispatch(Householder {
+            a: &mut self.a,
+            n,
+            d: &mut self.diagonal,
+            e: &mut self.off_diagonal,
+        });
+        for lane in 0..count {
+            let t = &mut self.lanes[lane];
+            t.d.clear();
+            t.d.extend(self.diagonal.iter().map(|x| x[lane]));
+            // The QL iteration's convention: e[i] = (i + 1, i).
+            t.e.clear();
+            t.e.extend(self.off_diagonal.iter().skip(1).map(|x| x[lane]));
+            t.e.push(0.0);
+        }
+        let mut chains: Vec<Chain<'_>> = self
+            .lanes
+            .iter_mut()
+            .take(count)
+            .zip(ok)
+            .filter_map(|(t, ok)| ok.then(|| Chain::new(&mut t.d, &mut t.e, 0, k)))
+            .collect();
+        implicit_ql_interleaved(&mut chains);
+        let mut converged = chains.iter().map(|c| c.state == ChainState::Converged);
+        for flag in ok.iter_mut().take(count) {
+            *flag = *flag && converged.next().unwrap_or(false);
+        }
+        drop(chains);
+        // Confirm that the first k found are the lowest k: a Sturm count of each original
+        // tridiagonal just above the largest of them (plus a margin of the solver's error)
+        // must be exactly k; otherwise run the iteration to the end.
+        let margin = 64.0 * n as f64 * f64::EPSILON;
+        let bound: Lanes = lanes(|l| {
+            if !ok[l] {
+                return 0.0;
+            }
+            let largest = self.lanes[l].d[..k]
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max);
+            let norm = (0..n)
+                .map(|i| {
+                    let e = &self.off_diagonal;
+                    self.diagonal[i][l].abs()
+                        + e[i][l].abs()
+                        + e.get(i + 1).map_or(0.0, |x| x[l].abs())
+                })
+                .fold(0.0, f64::max);
+            largest + margin * norm
+        });
+        let counts = if k < n {
+            let (d, e) = (&self.diagonal, &self.off_diagonal);
+            pulp::Arch::new().dispatch(
+                #[inline(always)]
+                || sturm_counts(d, e, bound),
+            )
+        } else {
+            [k as f64; LANES]
+        };
+        for lane in 0..count {
+            values[lane].clear();
+            if !ok[lane] {
+                continue;
+            }
+            let t = &mut self.lanes[lane];
+            if counts[lane] != k as f64 {
+                let mut rest = [Chain::new(&mut t.d, &mut t.e, k, n)];
+                implicit_ql_interleaved(&mut rest);
+                if rest[0].state != ChainState::Converged {
+                    ok[lane] = false;
+                    continue;
+                }
+                t.d.sort_by(f64::total_cmp);
+            } else {
+                t.d[..k].sort_by(f64::total_cmp);
+            }
+            values[lane].extend_from_slice(&t.d[..k]);
+        }
+        ok
+    }
 }
 
 /// The eigenvalues of the symmetric `n × n` matrix whose lower triangle is in `a` (row-major,
 /// `a[i * n + j]` for `j ≤ i`; the upper triangle is not read), in ascending order, written to
-/// `values`. `a` is overwritten. Returns `false` if the QL iteration did not converge in 60
-/// sweeps per eigenvalue (not seen for finite input) or the input is not finite.
-pub fn symmetric_eigenvalues(
-    a: &mut [f64],
-    n: usize,
-    values: &mut Vec<f64>,
-    work: &mut Workspace,
-) -> bool {
-    lowest_eigenvalues(a, n, n, values, work)
+/// `values`. Returns `false` if the matrix is not finite or the iteration failed.
+pub fn symmetric_eigenvalues(a: &[f64], n: usize, values: &mut Vec<f64>) -> bool {
+    lowest_eigenvalues(a, n, n, values)
 }
 
-/// The lowest `k` eigenvalues (ascending) of the symmetric matrix in the lower triangle of `a`
-/// (as [`symmetric_eigenvalues`]), into `values[..k]`.
-///
-/// The QL iteration deflates eigenvalues at the top of the tridiagonal, and for these operators
-/// (the low modes dominate the leading rows after the reduction) the first `k` it finds are
-/// almost always the lowest. That is checked, not assumed: a Sturm count of the tridiagonal
-/// at the largest value found, plus a margin of the solver's own error, must be exactly `k`;
-/// otherwise the iteration runs to the end and the lowest `k` of all are taken.
-pub fn lowest_eigenvalues(
-    a: &mut [f64],
-    n: usize,
-    k: usize,
-    values: &mut Vec<f64>,
-    work: &mut Workspace,
-) -> bool {
-    if !reduce(a, n, k, values, work) {
-        return false;
-    }
-    if n == 0 {
-        return true;
-    }
-    implicit_ql(values, &mut work.off_diagonal, 0, k) && finish(n, k, values, work)
-}
-
-/// [`lowest_eigenvalues`] of two matrices at once (two speeds of one discretisation): each gets
-/// exactly the arithmetic it would get alone, so the answers are bit-identical, but the two QL
-/// iterations run interleaved, step by step, and hide each other's latency (the inner step is a
-/// chain of a square root and two divisions). Returns whether each converged.
-#[allow(clippy::too_many_arguments)]
-pub fn lowest_eigenvalues_pair(
-    a: (&mut [f64], &mut [f64]),
-    n: usize,
-    k: usize,
-    values: (&mut Vec<f64>, &mut Vec<f64>),
-    work: (&mut Workspace, &mut Workspace),
-) -> (bool, bool) {
-    let ok_a = reduce(a.0, n, k, values.0, work.0);
-    let ok_b = reduce(a.1, n, k, values.1, work.1);
-    if !(ok_a && ok_b) || n == 0 {
-        // Rare (non-finite input, empty matrix): one at a time.
-        let solo = |ok: bool, v: &mut Vec<f64>, w: &mut Workspace| {
-            ok && (n == 0 || (implicit_ql(v, &mut w.off_diagonal, 0, k) && finish(n, k, v, w)))
-        };
-        return (solo(ok_a, values.0, work.0), solo(ok_b, values.1, work.1));
-    }
-    let (converged_a, converged_b) = implicit_ql_pair(
-        (values.0, &mut work.0.off_diagonal),
-        (values.1, &mut work.1.off_diagonal),
-        k,
-    );
-    (
-        converged_a && finish(n, k, values.0, work.0),
-        converged_b && finish(n, k, values.1, work.1),
-    )
-}
-
-/// Tridiagonalises `a` into `values` (diagonal) and the workspace (sub-diagonal, shifted for
-/// the QL iteration), keeping a copy of the tridiagonal for the Sturm check.
-fn reduce(a: &mut [f64], n: usize, k: usize, values: &mut Vec<f64>, work: &mut Workspace) -> bool {
+/// The lowest `k` eigenvalues (ascending) of one matrix given as in [`symmetric_eigenvalues`],
+/// through a one-matrix [`Batch`].
+pub fn lowest_eigenvalues(a: &[f64], n: usize, k: usize, values: &mut Vec<f64>) -> bool {
     assert_eq!(a.len(), n * n, "matrix buffer must be n × n");
-    assert!(k <= n, "k must not exceed n");
-    values.clear();
-    values.resize(n, 0.0);
-    work.off_diagonal.clear();
-    work.off_diagonal.resize(n, 0.0);
-    if n == 0 {
-        return true;
-    }
-    if a.iter().any(|x| !x.is_finite()) {
-        return false;
-    }
-    let e = &mut work.off_diagonal;
-    householder_tridiagonal(a, n, values, e);
-    work.diagonal0.clear();
-    work.diagonal0.extend_from_slice(values);
-    work.off_diagonal0.clear();
-    work.off_diagonal0.extend_from_slice(e);
-    for i in 1..n {
-        e[i - 1] = e[i];
-    }
-    e[n - 1] = 0.0;
-    true
+    let mut batch = Batch::new(n);
+    let zero = vec![0.0; n * n];
+    batch.fill_linear(a, 1.0, &zero, &[0.0]);
+    let ok = batch.lowest_eigenvalues(k, 1, std::slice::from_mut(values));
+    ok[0]
 }
 
-/// After the first `k` deflations: confirms by a Sturm count that they are the lowest `k`
-/// (else runs the iteration to the end), then sorts and keeps `k`.
-fn finish(n: usize, k: usize, values: &mut Vec<f64>, work: &mut Workspace) -> bool {
-    let (d0, e0) = (&work.diagonal0, &work.off_diagonal0);
-    let norm = (0..n)
-        .map(|i| d0[i].abs() + e0[i].abs() + e0.get(i + 1).map_or(0.0, |x| x.abs()))
-        .fold(0.0, f64::max);
-    let largest = values[..k]
-        .iter()
-        .copied()
-        .fold(f64::NEG_INFINITY, f64::max);
-    let margin = 64.0 * n as f64 * f64::EPSILON * norm;
-    if k < n
-        && sturm_count(d0, e0, largest + margin) != k
-        && !implicit_ql(values, &mut work.off_diagonal, k, n)
-    {
-        return false;
-    }
-    values.sort_by(f64::total_cmp);
-    values.truncate(k);
-    true
-}
-
-/// Number of eigenvalues below `x` of the tridiagonal with diagonal `d` and sub-diagonal
-/// `e[i] = (i, i - 1)` (the negative pivots of `T - x I = L D Lᵀ`).
-fn sturm_count(d: &[f64], e: &[f64], x: f64) -> usize {
-    let mut count = 0;
-    let mut q = 1.0;
-    for i in 0..d.len() {
-        let coupling = if i == 0 { 0.0 } else { e[i] * e[i] / q };
-        q = d[i] - x - coupling;
-        if q == 0.0 {
-            q = -f64::EPSILON * (x.abs() + f64::MIN_POSITIVE);
-        }
-        if q < 0.0 {
-            count += 1;
-        }
+/// Per lane, the number of eigenvalues below `x` of the tridiagonal with diagonal `d` and
+/// sub-diagonal `e[i] = (i, i - 1)` (the negative pivots of `T - x I = L D Lᵀ`), as `f64`.
+#[inline(always)]
+fn sturm_counts(d: &[Lanes], e: &[Lanes], x: Lanes) -> Lanes {
+    let mut count = [0.0; LANES];
+    let mut q = [1.0; LANES];
+    for (i, (di, ei)) in d.iter().zip(e).enumerate() {
+        q = lanes(|l| {
+            let coupling = if i == 0 { 0.0 } else { ei[l] * ei[l] / q[l] };
+            let q = di[l] - x[l] - coupling;
+            if q == 0.0 {
+                -f64::EPSILON * (x[l].abs() + f64::MIN_POSITIVE)
+            } else {
+                q
+            }
+        });
+        count = lanes(|l| count[l] + if q[l] < 0.0 { 1.0 } else { 0.0 });
     }
     count
 }
 
-/// Reduces the lower triangle of `a` to tridiagonal form by Householder reflections applied
-/// from the last row up: `d` receives the diagonal, `e[i]` the element `(i, i - 1)`.
-/// Every inner loop runs along a row (contiguous), so that it vectorises.
-fn householder_tridiagonal(a: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
+/// [`householder_tridiagonal`] as a `pulp` operation: compiled once per instruction set, the
+/// best one chosen at run time.
+struct Householder<'a> {
+    a: &'a mut [Lanes],
+    n: usize,
+    d: &'a mut [Lanes],
+    e: &'a mut [Lanes],
+}
+
+impl pulp::WithSimd for Householder<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        householder_tridiagonal(self.a, self.n, self.d, self.e);
+    }
+}
+
+/// Reduces the lower triangles of the [`LANES`] matrices in `a` to tridiagonal form by
+/// Householder reflections applied from the last row up: `d` receives the diagonals, `e[i]`
+/// the elements `(i, i - 1)`. Every inner loop runs along a row and across the lanes.
+#[inline(always)]
+fn householder_tridiagonal(a: &mut [Lanes], n: usize, d: &mut [Lanes], e: &mut [Lanes]) {
+    let zero = [0.0; LANES];
     for i in (1..n).rev() {
         let l = i - 1;
-        let mut h = 0.0;
-        // Rows 0..i above, row i (the Householder vector u, built in place) below.
+        // Rows 0..i above, row i (the Householder vectors u, built in place) below.
         let (above, rest) = a.split_at_mut(i * n);
         let u = &mut rest[..i];
-        if l > 0 {
-            let scale: f64 = u.iter().map(|x| x.abs()).sum();
-            if scale == 0.0 {
-                e[i] = u[l];
-            } else {
-                let inverse = 1.0 / scale;
-                for x in u.iter_mut() {
-                    *x *= inverse;
-                    h += *x * *x;
-                }
-                let f = u[l];
-                let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
-                e[i] = scale * g;
-                h -= f * g;
-                u[l] = f - g;
-                // p = A u / h into e[0..i] (A's lower triangle, row by row), then K = uᵀp / 2h.
-                let p = &mut e[..i];
-                p.iter_mut().for_each(|x| *x = 0.0);
-                for j in 0..i {
-                    let row = &above[j * n..j * n + j];
-                    let uj = u[j];
-                    let mut g = above[j * n + j] * uj;
-                    for ((pk, &ajk), &uk) in p[..j].iter_mut().zip(row).zip(&u[..j]) {
-                        g += ajk * uk;
-                        *pk += ajk * uj;
-                    }
-                    p[j] += g;
-                }
-                let mut f = 0.0;
-                for (pj, &uj) in p.iter_mut().zip(u.iter()) {
-                    *pj /= h;
-                    f += *pj * uj;
-                }
-                let hh = f / (h + h);
-                // q = p - K u; A ← A - u qᵀ - q uᵀ (lower triangle only).
-                for (pj, &uj) in p.iter_mut().zip(u.iter()) {
-                    *pj -= hh * uj;
-                }
-                for j in 0..i {
-                    let (f, g) = (u[j], p[j]);
-                    let row = &mut above[j * n..j * n + j + 1];
-                    for ((ajk, &qk), &uk) in row.iter_mut().zip(p.iter()).zip(u.iter()) {
-                        *ajk -= f * qk + g * uk;
-                    }
-                }
-            }
-        } else {
-            e[i] = u[l];
+        if l == 0 {
+            e[i] = u[0];
+            continue;
         }
-        d[i] = h;
+        let scale = u.iter().fold(zero, |s, x| add(s, lanes(|k| x[k].abs())));
+        let inverse = reciprocal_or_zero(scale);
+        let mut h = zero;
+        for x in u.iter_mut() {
+            *x = mul(*x, inverse);
+            h = add(h, mul(*x, *x));
+        }
+        let f = u[l];
+        let g = lanes(|k| {
+            if f[k] >= 0.0 {
+                -h[k].sqrt()
+            } else {
+                h[k].sqrt()
+            }
+        });
+        e[i] = mul(scale, g);
+        h = sub(h, mul(f, g));
+        u[l] = sub(f, g);
+        let h_inverse = reciprocal_or_zero(h);
+        // p = A u / h into e[0..i] (A's lower triangle, row by row), then K = uᵀp / 2h.
+        let p = &mut e[..i];
+        p.fill(zero);
+        for j in 0..i {
+            let row = &above[j * n..j * n + j];
+            let uj = u[j];
+            let mut g = mul(above[j * n + j], uj);
+            for ((pk, &ajk), &uk) in p[..j].iter_mut().zip(row).zip(&u[..j]) {
+                g = add(g, mul(ajk, uk));
+                *pk = add(*pk, mul(ajk, uj));
+            }
+            p[j] = add(p[j], g);
+        }
+        let mut f = zero;
+        for (pj, &uj) in p.iter_mut().zip(u.iter()) {
+            *pj = mul(*pj, h_inverse);
+            f = add(f, mul(*pj, uj));
+        }
+        let hh = mul(mul(f, h_inverse), [0.5; LANES]);
+        // q = p - K u; A ← A - u qᵀ - q uᵀ (lower triangle only).
+        for (pj, &uj) in p.iter_mut().zip(u.iter()) {
+            *pj = sub(*pj, mul(hh, uj));
+        }
+        for j in 0..i {
+            let (f, g) = (u[j], p[j]);
+            let row = &mut above[j * n..j * n + j + 1];
+            for ((ajk, &qk), &uk) in row.iter_mut().zip(p.iter()).zip(u.iter()) {
+                *ajk = sub(*ajk, add(mul(f, qk), mul(g, uk)));
+            }
+        }
     }
     for i in 0..n {
         d[i] = a[i * n + i];
@@ -295,8 +442,10 @@ fn sweep_step(d: &mut [f64], e: &mut [f64], w: &mut Sweep) {
         w.i = w.l;
         return;
     }
-    w.s = f / r;
-    w.c = w.g / r;
+    // One division per step (the divider is the bottleneck of interleaved chains).
+    let inverse = 1.0 / r;
+    w.s = f * inverse;
+    w.c = w.g * inverse;
     let g = d[i + 1] - w.p;
     r = (d[i] - g) * w.s + 2.0 * w.c * b;
     w.p = w.s * r;
@@ -313,127 +462,109 @@ fn sweep_end(d: &mut [f64], e: &mut [f64], w: &Sweep) {
     }
 }
 
-/// Counts sweeps per position; `false` once one position needs more than [`MAX_SWEEPS`].
-struct SweepBudget {
+/// One tridiagonal's implicit QL iteration with Wilkinson shifts (`e[i]` the element
+/// `(i + 1, i)`), deflating positions `from..to` in turn: their eigenvalues land in
+/// `d[from..to]`, unordered.
+struct Chain<'a> {
+    d: &'a mut [f64],
+    e: &'a mut [f64],
+    l: usize,
+    to: usize,
+    sweep: Option<Sweep>,
+    /// The position being deflated and the sweeps spent on it.
     position: usize,
     sweeps: usize,
+    state: ChainState,
 }
 
-impl SweepBudget {
-    fn spend(&mut self, l: usize) -> bool {
-        if l != self.position {
-            self.position = l;
-            self.sweeps = 0;
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ChainState {
+    Running,
+    Converged,
+    Failed,
+}
+
+impl<'a> Chain<'a> {
+    fn new(d: &'a mut [f64], e: &'a mut [f64], from: usize, to: usize) -> Self {
+        Self {
+            d,
+            e,
+            l: from,
+            to,
+            sweep: None,
+            position: usize::MAX,
+            sweeps: 0,
+            state: ChainState::Running,
         }
-        self.sweeps += 1;
-        self.sweeps <= MAX_SWEEPS
+    }
+
+    /// Advances by one rotation, or closes the sweep and opens the next.
+    #[inline(always)]
+    fn step(&mut self) {
+        if let Some(w) = &mut self.sweep {
+            if w.i > w.l {
+                sweep_step(self.d, self.e, w);
+                return;
+            }
+            sweep_end(self.d, self.e, w);
+            self.sweep = None;
+        }
+        match next_sweep(self.d, self.e, &mut self.l, self.to) {
+            None => self.state = ChainState::Converged,
+            Some(w) => {
+                if w.l != self.position {
+                    self.position = w.l;
+                    self.sweeps = 0;
+                }
+                self.sweeps += 1;
+                if self.sweeps > MAX_SWEEPS {
+                    self.state = ChainState::Failed;
+                } else {
+                    self.sweep = Some(w);
+                }
+            }
+        }
     }
 }
 
-/// The implicit QL iteration with Wilkinson shifts on the tridiagonal `(d, e)` (`e[i]` the
-/// element `(i + 1, i)`), deflating positions `from..to` in turn: their eigenvalues land in
-/// `d[from..to]`, unordered.
-fn implicit_ql(d: &mut [f64], e: &mut [f64], from: usize, to: usize) -> bool {
-    let mut l = from;
-    let mut budget = SweepBudget {
-        position: usize::MAX,
-        sweeps: 0,
-    };
-    while let Some(mut w) = next_sweep(d, e, &mut l, to) {
-        if !budget.spend(w.l) {
-            return false;
-        }
-        while w.i > w.l {
-            sweep_step(d, e, &mut w);
-        }
-        sweep_end(d, e, &w);
-    }
-    true
-}
-
-/// [`implicit_ql`] on two tridiagonals over positions `0..to`, their sweeps interleaved step
-/// by step (each one's arithmetic exactly as alone).
-fn implicit_ql_pair(
-    a: (&mut [f64], &mut [f64]),
-    b: (&mut [f64], &mut [f64]),
-    to: usize,
-) -> (bool, bool) {
-    let (da, ea) = a;
-    let (db, eb) = b;
-    let (mut la, mut lb) = (0, 0);
-    let mut budget_a = SweepBudget {
-        position: usize::MAX,
-        sweeps: 0,
-    };
-    let mut budget_b = SweepBudget {
-        position: usize::MAX,
-        sweeps: 0,
-    };
-    let (mut ok_a, mut ok_b) = (true, true);
+/// Runs the chains to the end, their rotations in lock step while all are inside a sweep
+/// (each chain's arithmetic exactly as alone); each ends [`ChainState::Converged`] or
+/// [`ChainState::Failed`].
+fn implicit_ql_interleaved(chains: &mut [Chain<'_>]) {
     loop {
-        let mut sa = if ok_a {
-            next_sweep(da, ea, &mut la, to)
-        } else {
-            None
-        };
-        let mut sb = if ok_b {
-            next_sweep(db, eb, &mut lb, to)
-        } else {
-            None
-        };
-        if let Some(w) = &sa {
-            if !budget_a.spend(w.l) {
-                ok_a = false;
-                sa = None;
+        // Open (or close and reopen) sweeps where a chain has none in progress.
+        let mut steps = usize::MAX;
+        for chain in chains.iter_mut() {
+            while chain.state == ChainState::Running {
+                match &chain.sweep {
+                    Some(w) if w.i > w.l => {
+                        steps = steps.min(w.i - w.l);
+                        break;
+                    }
+                    _ => chain.step(),
+                }
             }
         }
-        if let Some(w) = &sb {
-            if !budget_b.spend(w.l) {
-                ok_b = false;
-                sb = None;
-            }
+        if steps == usize::MAX {
+            return;
         }
-        match (sa.as_mut(), sb.as_mut()) {
-            (None, None) => break,
-            (Some(wa), Some(wb)) => {
-                while wa.i > wa.l && wb.i > wb.l {
-                    sweep_step(da, ea, wa);
-                    sweep_step(db, eb, wb);
+        for _ in 0..steps {
+            for chain in chains.iter_mut() {
+                if let Some(w) = &mut chain.sweep
+                    && w.i > w.l
+                {
+                    sweep_step(chain.d, chain.e, w);
                 }
-                while wa.i > wa.l {
-                    sweep_step(da, ea, wa);
-                }
-                while wb.i > wb.l {
-                    sweep_step(db, eb, wb);
-                }
-                sweep_end(da, ea, wa);
-                sweep_end(db, eb, wb);
-            }
-            (Some(wa), None) => {
-                while wa.i > wa.l {
-                    sweep_step(da, ea, wa);
-                }
-                sweep_end(da, ea, wa);
-            }
-            (None, Some(wb)) => {
-                while wb.i > wb.l {
-                    sweep_step(db, eb, wb);
-                }
-                sweep_end(db, eb, wb);
             }
         }
     }
-    (ok_a, ok_b)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn eigenvalues_of_a_known_matrix() {
-        // The second-difference matrix: λ_j = 2 - 2 cos(jπ/(n+1)).
-        let n = 12;
+    fn second_difference(n: usize) -> Vec<f64> {
         let mut a = vec![0.0; n * n];
         for i in 0..n {
             a[i * n + i] = 2.0;
@@ -441,13 +572,25 @@ mod tests {
                 a[i * n + i - 1] = -1.0;
             }
         }
+        a
+    }
+
+    /// A dense symmetric test matrix with well separated, growing diagonal (like the operators).
+    fn dense(n: usize, seed: f64) -> Vec<f64> {
+        (0..n * n)
+            .map(|k| {
+                let (i, j) = ((k / n).max(k % n) as f64, (k / n).min(k % n) as f64);
+                (seed + i * 0.31 + j * j * 0.07).sin() + if i == j { 2.0 + i * i * i } else { 0.0 }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn eigenvalues_of_a_known_matrix() {
+        // The second-difference matrix: λ_j = 2 - 2 cos(jπ/(n+1)).
+        let n = 12;
         let mut values = Vec::new();
-        assert!(symmetric_eigenvalues(
-            &mut a,
-            n,
-            &mut values,
-            &mut Workspace::default()
-        ));
+        assert!(symmetric_eigenvalues(&second_difference(n), n, &mut values));
         for (j, v) in values.iter().enumerate() {
             let exact = 2.0 - 2.0 * ((j + 1) as f64 * std::f64::consts::PI / (n + 1) as f64).cos();
             assert!((v - exact).abs() < 1e-14, "{j}: {v} vs {exact}");
@@ -461,14 +604,9 @@ mod tests {
             let (i, j) = (i.max(j) as f64, i.min(j) as f64);
             (1.0 + i * 0.37 + j * j * 0.11).sin() + if i == j { 3.0 } else { 0.0 }
         });
-        let mut a: Vec<f64> = (0..n * n).map(|k| full[(k / n, k % n)]).collect();
+        let a: Vec<f64> = (0..n * n).map(|k| full[(k / n, k % n)]).collect();
         let mut values = Vec::new();
-        assert!(symmetric_eigenvalues(
-            &mut a,
-            n,
-            &mut values,
-            &mut Workspace::default()
-        ));
+        assert!(symmetric_eigenvalues(&a, n, &mut values));
         let expected = full
             .self_adjoint_eigenvalues(faer::Side::Lower)
             .expect("faer converges");
@@ -478,54 +616,132 @@ mod tests {
     }
 
     #[test]
-    fn the_pair_gives_each_matrix_exactly_its_single_answer() {
+    fn every_lane_gets_exactly_its_single_answer() {
         let n = 19;
-        let make = |seed: f64| -> Vec<f64> {
-            (0..n * n)
-                .map(|k| {
-                    let (i, j) = ((k / n).max(k % n) as f64, (k / n).min(k % n) as f64);
-                    (seed + i * 0.31 + j * j * 0.07).sin()
-                        + if i == j { 2.0 + i * i * i } else { 0.0 }
-                })
-                .collect()
-        };
+        let zero = vec![0.0; n * n];
+        let matrices: Vec<Vec<f64>> = (0..LANES).map(|l| dense(n, 0.4 + 2.5 * l as f64)).collect();
         for k in [1, 5, n] {
-            let (m1, m2) = (make(0.4), make(2.9));
-            let (mut single1, mut single2) = (Vec::new(), Vec::new());
-            assert!(lowest_eigenvalues(
-                &mut m1.clone(),
-                n,
-                k,
-                &mut single1,
-                &mut Workspace::default()
-            ));
-            assert!(lowest_eigenvalues(
-                &mut m2.clone(),
-                n,
-                k,
-                &mut single2,
-                &mut Workspace::default()
-            ));
-            let (mut p1, mut p2) = (Vec::new(), Vec::new());
-            let (mut w1, mut w2) = (Workspace::default(), Workspace::default());
-            let (a, b) = (&mut m1.clone(), &mut m2.clone());
+            let singles: Vec<Vec<f64>> = matrices
+                .iter()
+                .map(|m| {
+                    let mut v = Vec::new();
+                    assert!(lowest_eigenvalues(m, n, k, &mut v));
+                    v
+                })
+                .collect();
+            for count in 1..=LANES {
+                // Lane by lane (through the entries), in reverse order to move each matrix.
+                let mut batch = Batch::new(n);
+                for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
+                    for lane in 0..LANES {
+                        entry[lane] = matrices[(LANES - 1 - lane) % count][idx];
+                    }
+                }
+                let mut values = vec![Vec::new(); LANES];
+                let ok = batch.lowest_eigenvalues(k, count, &mut values);
+                for lane in 0..count {
+                    assert!(ok[lane], "k = {k}, count = {count}, lane {lane}");
+                    assert_eq!(values[lane], singles[(LANES - 1 - lane) % count], "k = {k}");
+                }
+            }
+            // fill_linear with A₁ = 0 gives the same matrices.
+            let mut batch = Batch::new(n);
+            batch.fill_linear(&matrices[2], 1.0, &zero, &[0.0, 1.0]);
+            let mut values = vec![Vec::new(); 2];
             assert_eq!(
-                lowest_eigenvalues_pair((a, b), n, k, (&mut p1, &mut p2), (&mut w1, &mut w2)),
-                (true, true)
+                batch.lowest_eigenvalues(k, 2, &mut values)[..2],
+                [true, true]
             );
-            assert_eq!(single1, p1, "k = {k}");
-            assert_eq!(single2, p2, "k = {k}");
+            assert_eq!(values[0], singles[2]);
+            assert_eq!(values[1], singles[2]);
         }
     }
 
     #[test]
-    fn non_finite_input_is_refused() {
-        let mut a = vec![1.0, 0.0, f64::NAN, 1.0];
+    fn a_linear_family_is_solved_lane_by_lane() {
+        // A(t) = A₀ + t I: eigenvalues shift by t exactly (to round-off).
+        let n = 9;
+        let a0 = dense(n, 1.3);
+        let mut identity = vec![0.0; n * n];
+        (0..n).for_each(|i| identity[i * n + i] = 1.0);
+        let mut base = Vec::new();
+        assert!(symmetric_eigenvalues(&a0, n, &mut base));
+        let ts = [0.0, 0.5, 7.0];
+        let mut batch = Batch::new(n);
+        batch.fill_linear(&a0, 1.0, &identity, &ts);
+        let mut values = vec![Vec::new(); 3];
+        assert_eq!(batch.lowest_eigenvalues(3, 3, &mut values)[..3], [true; 3]);
+        for (lane, t) in ts.iter().enumerate() {
+            for (v, b) in values[lane].iter().zip(&base) {
+                assert!(
+                    (v - (b + t)).abs() < 1e-12 * (1.0 + b.abs()),
+                    "{v} vs {b} + {t}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn rows_with_nothing_to_reflect() {
+        // Diagonal and block-diagonal matrices: the reflections of zero rows are skipped.
+        let n = 6;
+        let mut a = vec![0.0; n * n];
+        for i in 0..n {
+            a[i * n + i] = (n - i) as f64;
+        }
+        let mut values = Vec::new();
+        assert!(symmetric_eigenvalues(&a, n, &mut values));
+        assert_eq!(values, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        a[4 * n + 3] = 1.0; // block [[3, 1], [1, 2]] in rows 3..5
+        assert!(symmetric_eigenvalues(&a, n, &mut values));
+        let (m, r) = (2.5, (0.25f64 + 1.0).sqrt());
+        let mut expected = vec![1.0, 4.0, 5.0, 6.0, m - r, m + r];
+        expected.sort_by(f64::total_cmp);
+        for (v, w) in values.iter().zip(&expected) {
+            assert!((v - w).abs() < 1e-14, "{v} vs {w}");
+        }
+    }
+
+    #[test]
+    fn the_sturm_check_catches_a_high_eigenvalue_deflated_first() {
+        // Diagonal with the largest entry on top: the QL iteration deflates 100 first; the
+        // Sturm count at 100 is 4, not k = 2, so the iteration runs on and the lowest come out.
+        let n = 4;
+        let mut a = vec![0.0; n * n];
+        for (i, v) in [100.0, 3.0, 1.0, 2.0].into_iter().enumerate() {
+            a[i * n + i] = v;
+        }
+        let mut values = Vec::new();
+        assert!(lowest_eigenvalues(&a, n, 2, &mut values));
+        assert_eq!(values, [1.0, 2.0]);
+    }
+
+    #[test]
+    fn non_finite_input_is_refused_and_stays_in_its_lane() {
         assert!(!symmetric_eigenvalues(
-            &mut a,
+            &[1.0, 0.0, f64::NAN, 1.0],
             2,
-            &mut Vec::new(),
-            &mut Workspace::default()
+            &mut Vec::new()
         ));
+        let n = 7;
+        let good = dense(n, 0.9);
+        let mut single = Vec::new();
+        assert!(lowest_eigenvalues(&good, n, 3, &mut single));
+        let mut batch = Batch::new(n);
+        for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
+            *entry = [good[idx]; LANES];
+            entry[1] = if idx == 3 * n + 1 {
+                f64::INFINITY
+            } else {
+                good[idx]
+            };
+        }
+        let mut values = vec![Vec::new(); LANES];
+        let ok = batch.lowest_eigenvalues(3, LANES, &mut values);
+        assert!(!ok[1] && values[1].is_empty());
+        for lane in [0, 2, 3] {
+            assert!(ok[lane]);
+            assert_eq!(values[lane], single);
+        }
     }
 }
