@@ -29,7 +29,6 @@ use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::limit::RequestBodyLimitLayer;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::timeout::TimeoutLayer;
-use tower_http::trace::{DefaultOnResponse, TraceLayer};
 
 use crate::api::compute::solve_study;
 use crate::api::error::{ApiError, JsonBody, PROBLEM_JSON};
@@ -130,22 +129,6 @@ pub fn app(state: AppState) -> Router {
         .layer(middleware::from_fn(track_metrics))
         .layer(CatchPanicLayer::custom(panic_response))
         .layer(PropagateRequestIdLayer::x_request_id())
-        .layer(
-            TraceLayer::new_for_http()
-                .make_span_with(|req: &Request| {
-                    let request_id = req
-                        .headers()
-                        .get("x-request-id")
-                        .and_then(|v| v.to_str().ok())
-                        .unwrap_or("-");
-                    let route = req
-                        .extensions()
-                        .get::<MatchedPath>()
-                        .map_or(req.uri().path(), |p| p.as_str());
-                    tracing::info_span!("request", method = %req.method(), route, request_id)
-                })
-                .on_response(DefaultOnResponse::new().level(tracing::Level::INFO)),
-        )
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
 }
 
@@ -592,7 +575,9 @@ async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
     ApiError::new(status, kind, detail).into_response()
 }
 
-/// Request counts and latencies by route and status.
+/// Request counts and latencies by route and status, and the access log: one line per
+/// request (`INFO`; `ERROR` for a 5xx) with method, route, status, latency and request id.
+/// One event and no span per request: a span per request cost about as much again.
 async fn track_metrics(req: Request, next: Next) -> Response {
     let start = Instant::now();
     let route = req
@@ -600,6 +585,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
         .get::<MatchedPath>()
         .map_or_else(|| "unmatched".to_string(), |p| p.as_str().to_string());
     let method = req.method().to_string();
+    let request_id = req.headers().get("x-request-id").cloned();
     let mut response = next.run(req).await;
     let status = response.status();
     if status == StatusCode::SERVICE_UNAVAILABLE
@@ -609,13 +595,36 @@ async fn track_metrics(req: Request, next: Next) -> Response {
             .headers_mut()
             .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
     }
+    let seconds = start.elapsed().as_secs_f64();
+    let id = request_id
+        .as_ref()
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("-");
+    if status.is_server_error() {
+        tracing::error!(
+            method,
+            route,
+            status = status.as_u16(),
+            latency_ms = seconds * 1e3,
+            request_id = id,
+            "request failed"
+        );
+    } else {
+        tracing::info!(
+            method,
+            route,
+            status = status.as_u16(),
+            latency_ms = seconds * 1e3,
+            request_id = id,
+            "request"
+        );
+    }
     let labels = [
         ("route", route),
         ("method", method),
         ("status", status.as_u16().to_string()),
     ];
     metrics::counter!("spinmodes_http_requests_total", &labels).increment(1);
-    metrics::histogram!("spinmodes_http_request_duration_seconds", &labels[..2])
-        .record(start.elapsed().as_secs_f64());
+    metrics::histogram!("spinmodes_http_request_duration_seconds", &labels[..2]).record(seconds);
     response
 }
