@@ -40,12 +40,16 @@ use crate::cache::ModelCache;
 pub const OPENAPI_YAML: &str = include_str!("../openapi.yaml");
 
 /// Shared state: the model cache, the limits, the heavy-work gates and the metrics handle.
+/// Cloned per request by the router, so one reference count for all of it.
 #[derive(Clone)]
-pub struct AppState {
+pub struct AppState(Arc<Shared>);
+
+/// What [`AppState`] shares.
+pub struct Shared {
     /// Assembled and reduced systems.
     pub cache: ModelCache,
     /// Published limits.
-    pub limits: Arc<Limits>,
+    pub limits: Limits,
     /// Heavy requests running.
     workers: Arc<Semaphore>,
     /// Heavy requests running or waiting.
@@ -53,18 +57,26 @@ pub struct AppState {
     metrics: PrometheusHandle,
 }
 
+impl std::ops::Deref for AppState {
+    type Target = Shared;
+
+    fn deref(&self) -> &Shared {
+        &self.0
+    }
+}
+
 impl AppState {
     /// State with a cache of `cache_bytes` and the given limits.
     pub fn new(cache_bytes: u64, limits: Limits) -> Self {
-        Self {
+        Self(Arc::new(Shared {
             cache: ModelCache::new(cache_bytes),
             workers: Arc::new(Semaphore::new(limits.max_concurrent_heavy.max(1))),
             queue: Arc::new(Semaphore::new(
                 limits.max_concurrent_heavy.max(1) + limits.max_queued_heavy,
             )),
-            limits: Arc::new(limits),
+            limits,
             metrics: metrics_handle(),
-        }
+        }))
     }
 }
 
@@ -495,7 +507,7 @@ async fn methods(State(state): State<AppState>) -> impl IntoResponse {
             "num_frequencies": crate::api::request::DEFAULT_NUM_FREQUENCIES,
             "mode_shape_stations": crate::api::request::DEFAULT_MODE_SHAPE_STATIONS
         },
-        "limits": l.as_ref(),
+        "limits": l,
         "cache": {"capacity_bytes": state.cache.capacity_bytes()}
     }))
 }
