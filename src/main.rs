@@ -5,6 +5,7 @@ use std::io::Read;
 use std::net::SocketAddr;
 use std::process::ExitCode;
 
+use axum::serve::ListenerExt;
 use clap::{Parser, Subcommand, ValueEnum};
 use spinmodes::api::compute::{render_text, solve_study};
 use spinmodes::api::error::parse_json;
@@ -193,6 +194,13 @@ fn serve(args: ServeArgs) -> ExitCode {
         };
         let state = AppState::new(args.cache_bytes, args.limits());
         tracing::info!(addr = %args.addr, "spinmodes listening");
+        // Responses go out as soon as they are written (no Nagle delay behind an unacknowledged
+        // segment of the previous response on a kept-alive connection).
+        let listener = listener.tap_io(|tcp| {
+            if let Err(err) = tcp.set_nodelay(true) {
+                tracing::warn!("cannot set TCP_NODELAY: {err}");
+            }
+        });
         let served = axum::serve(listener, app(state))
             .with_graceful_shutdown(shutdown_signal())
             .await;

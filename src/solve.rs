@@ -210,8 +210,8 @@ impl ModalSystem {
             .collect()
     }
 
-    /// Eigenvalues only (no shapes): `A = ν K̄' + γ² B` per speed, the lowest `k` by a
-    /// [`tridiagonal::Batch`], [`tridiagonal::LANES`] speeds at a time.
+    /// Eigenvalues only (no shapes): `A = ν K̄' + γ² B` per speed, the lowest `k` by
+    /// [`tridiagonal::Batch`]es of up to [`tridiagonal::LANES`] speeds.
     fn lowest_eigenvalues(
         &self,
         problem: &Problem,
@@ -231,34 +231,22 @@ impl ModalSystem {
                     + tip * self.slope_gram[(i, j)];
             }
         }
-        let mut batch = tridiagonal::Batch::new(n);
-        let mut values: Vec<Vec<f64>> = (0..tridiagonal::LANES)
-            .map(|_| Vec::with_capacity(n))
-            .collect();
-        let mut squares = [0.0; tridiagonal::LANES];
+        let family = LinearFamily {
+            n,
+            k,
+            softening: s,
+            nu: problem.nu,
+            stiffness: &stiffness,
+            stiffening: &stiffening,
+        };
         let mut out = Vec::with_capacity(speed_ratios.len());
         for chunk in speed_ratios.chunks(tridiagonal::LANES) {
-            for (t, gamma) in squares.iter_mut().zip(chunk) {
-                *t = gamma * gamma;
-            }
-            batch.fill_linear(&stiffness, problem.nu, &stiffening, &squares[..chunk.len()]);
-            let ok = batch.lowest_eigenvalues(k, chunk.len(), &mut values);
-            for (lane, &gamma) in chunk.iter().enumerate() {
-                if !ok[lane] {
-                    return Err(ModelError::EigenSolverFailed(format!(
-                        "the QL iteration did not converge at speed ratio {gamma}"
-                    )));
-                }
-                out.push(SpeedSolution {
-                    speed_ratio: gamma,
-                    modes: values[lane]
-                        .iter()
-                        .map(|&lambda| Mode {
-                            eigenvalue: lambda - s * gamma * gamma,
-                            shape: None,
-                        })
-                        .collect(),
-                });
+            // A batch costs its width whatever the number of matrices in it: one speed alone
+            // (a Campbell refinement, a single-speed request) is solved one lane wide.
+            match chunk.len() {
+                1 => family.solve::<1>(chunk, &mut out)?,
+                2..=4 => family.solve::<4>(chunk, &mut out)?,
+                _ => family.solve::<{ tridiagonal::LANES }>(chunk, &mut out)?,
             }
         }
         Ok(out)
@@ -374,6 +362,51 @@ pub fn solve_cost(discretization: &crate::basis::Discretization) -> f64 {
         64.0 * n as f64 * (width as f64 + 16.0)
     } else {
         (n as f64).powi(3)
+    }
+}
+
+/// The dense path's operators `A(γ) = ν K̄' + γ² B` of one request (row-major lower triangles)
+/// and what to take from them: the lowest `k`, reported as `λ - s γ²`.
+struct LinearFamily<'a> {
+    n: usize,
+    k: usize,
+    softening: f64,
+    nu: f64,
+    stiffness: &'a [f64],
+    stiffening: &'a [f64],
+}
+
+impl LinearFamily<'_> {
+    /// The speeds of `chunk` (at most `L`) by one [`tridiagonal::Batch`] of width `L`, appended
+    /// to `out`.
+    fn solve<const L: usize>(
+        &self,
+        chunk: &[f64],
+        out: &mut Vec<SpeedSolution>,
+    ) -> Result<(), ModelError> {
+        let mut batch = tridiagonal::Batch::<L>::new(self.n);
+        let mut values: Vec<Vec<f64>> = (0..L).map(|_| Vec::with_capacity(self.n)).collect();
+        let squares: Vec<f64> = chunk.iter().map(|g| g * g).collect();
+        batch.fill_linear(self.stiffness, self.nu, self.stiffening, &squares);
+        let ok = batch.lowest_eigenvalues(self.k, chunk.len(), &mut values);
+        for (lane, &gamma) in chunk.iter().enumerate() {
+            if !ok[lane] {
+                return Err(ModelError::EigenSolverFailed(format!(
+                    "the QL iteration did not converge at speed ratio {gamma}"
+                )));
+            }
+            out.push(SpeedSolution {
+                speed_ratio: gamma,
+                modes: values[lane]
+                    .iter()
+                    .map(|&lambda| Mode {
+                        eigenvalue: lambda - self.softening * gamma * gamma,
+                        shape: None,
+                    })
+                    .collect(),
+            });
+        }
+        Ok(())
     }
 }
 

@@ -5,60 +5,61 @@
 //! This is the textbook pair (Wilkinson and Reinsch's `tred2`/`tql1`), written for the sizes the
 //! dense path serves (a few to a few hundred DOFs) and for what the service asks of it: the
 //! lowest few eigenvalues of the same operator family `A(γ) = ν K̄' + γ² B` at several speeds.
-//! A [`Batch`] holds up to [`LANES`] matrices entry by entry (`[f64; LANES]` per entry), so that
-//! the Householder reduction runs on all of them at once, one SIMD lane per matrix (AVX2 where
+//! A [`Batch`] holds `L` matrices entry by entry (`[f64; L]` per entry; the solver uses widths
+//! 1, 4 and [`LANES`]), so that the Householder reduction runs on all of them at once, one SIMD
+//! lane per matrix (AVX2 where
 //! the processor has it, detected at run time by `pulp`; the same IEEE operations either way,
 //! no fused multiply-add, so the answers do not depend on the processor). The QL iterations are
 //! scalar (each matrix deflates at its own pace) and run interleaved, step by step: a step is a
 //! latency-bound chain of a square root and a division, and several independent chains share
 //! the time of one. Each matrix gets exactly the arithmetic it would get alone, so the answer
-//! for a speed does not depend on its lane or on the other speeds of the batch.
+//! for a speed does not depend on its lane, the batch's width or the other speeds of the batch.
 //!
 //! Backward stable like any Householder/QL solver: the absolute error of each eigenvalue is a
 //! small multiple of `ε‖A‖`.
 
-/// Matrices per [`Batch`] (one SIMD lane each).
+/// The widest [`Batch`] the solver uses (one SIMD lane per matrix).
 pub const LANES: usize = 8;
 
-/// One entry of the [`LANES`] matrices of a batch.
-pub type Lanes = [f64; LANES];
+/// One entry of the `L` matrices of a batch.
+pub type Lanes<const L: usize = LANES> = [f64; L];
 
 #[inline(always)]
-fn lanes(f: impl Fn(usize) -> f64) -> Lanes {
+fn lanes<const L: usize>(f: impl Fn(usize) -> f64) -> Lanes<L> {
     std::array::from_fn(f)
 }
 
 #[inline(always)]
-fn add(a: Lanes, b: Lanes) -> Lanes {
+fn add<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
     lanes(|l| a[l] + b[l])
 }
 
 #[inline(always)]
-fn sub(a: Lanes, b: Lanes) -> Lanes {
+fn sub<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
     lanes(|l| a[l] - b[l])
 }
 
 #[inline(always)]
-fn mul(a: Lanes, b: Lanes) -> Lanes {
+fn mul<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
     lanes(|l| a[l] * b[l])
 }
 
 /// `1 / x`, or 0 where `x = 0` (a lane with nothing to reflect).
 #[inline(always)]
-fn reciprocal_or_zero(x: Lanes) -> Lanes {
+fn reciprocal_or_zero<const L: usize>(x: Lanes<L>) -> Lanes<L> {
     lanes(|l| if x[l] == 0.0 { 0.0 } else { 1.0 / x[l] })
 }
 
-/// Up to [`LANES`] symmetric `n × n` matrices and the scratch space to find their lowest
+/// `L` symmetric `n × n` matrices and the scratch space to find their lowest
 /// eigenvalues, reusable (no allocation after the first use at a size).
-#[derive(Debug, Clone, Default)]
-pub struct Batch {
+#[derive(Debug, Clone)]
+pub struct Batch<const L: usize = LANES> {
     n: usize,
     /// Row-major entries, `a[i * n + j][lane]`; only the lower triangle (`j ≤ i`) is read.
-    a: Vec<Lanes>,
-    diagonal: Vec<Lanes>,
-    off_diagonal: Vec<Lanes>,
-    lanes: [Tridiagonal; LANES],
+    a: Vec<Lanes<L>>,
+    diagonal: Vec<Lanes<L>>,
+    off_diagonal: Vec<Lanes<L>>,
+    lanes: [Tridiagonal; L],
 }
 
 /// One lane's tridiagonal, the QL iteration's working copy (the original stays in the batch's
@@ -69,10 +70,16 @@ struct Tridiagonal {
     e: Vec<f64>,
 }
 
-impl Batch {
+impl<const L: usize> Batch<L> {
     /// A batch of `n × n` matrices (entries zero).
     pub fn new(n: usize) -> Self {
-        let mut batch = Self::default();
+        let mut batch = Self {
+            n: 0,
+            a: Vec::new(),
+            diagonal: Vec::new(),
+            off_diagonal: Vec::new(),
+            lanes: std::array::from_fn(|_| Tridiagonal::default()),
+        };
         batch.resize(n);
         batch
     }
@@ -80,9 +87,9 @@ impl Batch {
     fn resize(&mut self, n: usize) {
         self.n = n;
         self.a.clear();
-        self.a.resize(n * n, [0.0; LANES]);
-        self.diagonal.resize(n, [0.0; LANES]);
-        self.off_diagonal.resize(n, [0.0; LANES]);
+        self.a.resize(n * n, [0.0; L]);
+        self.diagonal.resize(n, [0.0; L]);
+        self.off_diagonal.resize(n, [0.0; L]);
     }
 
     /// The matrix size `n`.
@@ -92,12 +99,12 @@ impl Batch {
 
     /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
     /// lower triangle is read; [`Batch::lowest_eigenvalues`] overwrites it.
-    pub fn entries_mut(&mut self) -> &mut [Lanes] {
+    pub fn entries_mut(&mut self) -> &mut [Lanes<L>] {
         &mut self.a
     }
 
     /// Sets matrix `lane` to `ν A₀ + t A₁` for each `t` of `parameters` (lane by lane; at most
-    /// [`LANES`]; lanes beyond them repeat the last), with `A₀`, `A₁` row-major `n × n` (lower
+    /// `L`; lanes beyond them repeat the last), with `A₀`, `A₁` row-major `n × n` (lower
     /// triangle read): the dense path's `A(γ) = ν K̄' + γ² B` with `t = γ²`.
     pub fn fill_linear(&mut self, a0: &[f64], nu: f64, a1: &[f64], parameters: &[f64]) {
         let n = self.n;
@@ -106,11 +113,11 @@ impl Batch {
             "matrices must be n × n"
         );
         assert!(
-            (1..=LANES).contains(&parameters.len()),
-            "1 to {LANES} parameters per batch"
+            (1..=L).contains(&parameters.len()),
+            "1 to {L} parameters per batch"
         );
         let last = parameters[parameters.len() - 1];
-        let t = lanes(|l| parameters.get(l).copied().unwrap_or(last));
+        let t: Lanes<L> = lanes(|l| parameters.get(l).copied().unwrap_or(last));
         let a = &mut self.a;
         pulp::Arch::new().dispatch(
             #[inline(always)]
@@ -140,21 +147,18 @@ impl Batch {
         k: usize,
         count: usize,
         values: &mut [Vec<f64>],
-    ) -> [bool; LANES] {
+    ) -> [bool; L] {
         let n = self.n;
         assert!(k <= n, "k must not exceed n");
-        assert!(
-            count <= LANES && values.len() >= count,
-            "one output per matrix"
-        );
+        assert!(count <= L && values.len() >= count, "one output per matrix");
         // x · 0 is NaN exactly when x is not finite.
-        let mut probe = [0.0; LANES];
+        let mut probe = [0.0; L];
         for i in 0..n {
             for x in &self.a[i * n..=i * n + i] {
-                probe = add(probe, mul(*x, [0.0; LANES]));
+                probe = add(probe, mul(*x, [0.0; L]));
             }
         }
-        let mut ok: [bool; LANES] = std::array::from_fn(|l| l < count && probe[l] == 0.0);
+        let mut ok: [bool; L] = std::array::from_fn(|l| l < count && probe[l] == 0.0);
         if n == 0 {
             values.iter_mut().take(count).for_each(Vec::clear);
             return ok;
@@ -192,7 +196,7 @@ impl Batch {
         // tridiagonal just above the largest of them (plus a margin of the solver's error)
         // must be exactly k; otherwise run the iteration to the end.
         let margin = 64.0 * n as f64 * f64::EPSILON;
-        let bound: Lanes = lanes(|l| {
+        let bound: Lanes<L> = lanes(|l| {
             if !ok[l] {
                 return 0.0;
             }
@@ -217,7 +221,7 @@ impl Batch {
                 || sturm_counts(d, e, bound),
             )
         } else {
-            [k as f64; LANES]
+            [k as f64; L]
         };
         for lane in 0..count {
             values[lane].clear();
@@ -250,10 +254,10 @@ pub fn symmetric_eigenvalues(a: &[f64], n: usize, values: &mut Vec<f64>) -> bool
 }
 
 /// The lowest `k` eigenvalues (ascending) of one matrix given as in [`symmetric_eigenvalues`],
-/// through a one-matrix [`Batch`].
+/// through a one-lane [`Batch`].
 pub fn lowest_eigenvalues(a: &[f64], n: usize, k: usize, values: &mut Vec<f64>) -> bool {
     assert_eq!(a.len(), n * n, "matrix buffer must be n × n");
-    let mut batch = Batch::new(n);
+    let mut batch = Batch::<1>::new(n);
     let zero = vec![0.0; n * n];
     batch.fill_linear(a, 1.0, &zero, &[0.0]);
     let ok = batch.lowest_eigenvalues(k, 1, std::slice::from_mut(values));
@@ -263,9 +267,9 @@ pub fn lowest_eigenvalues(a: &[f64], n: usize, k: usize, values: &mut Vec<f64>) 
 /// Per lane, the number of eigenvalues below `x` of the tridiagonal with diagonal `d` and
 /// sub-diagonal `e[i] = (i, i - 1)` (the negative pivots of `T - x I = L D Lᵀ`), as `f64`.
 #[inline(always)]
-fn sturm_counts(d: &[Lanes], e: &[Lanes], x: Lanes) -> Lanes {
-    let mut count = [0.0; LANES];
-    let mut q = [1.0; LANES];
+fn sturm_counts<const L: usize>(d: &[Lanes<L>], e: &[Lanes<L>], x: Lanes<L>) -> Lanes<L> {
+    let mut count = [0.0; L];
+    let mut q = [1.0; L];
     for (i, (di, ei)) in d.iter().zip(e).enumerate() {
         q = lanes(|l| {
             let coupling = if i == 0 { 0.0 } else { ei[l] * ei[l] / q[l] };
@@ -283,14 +287,14 @@ fn sturm_counts(d: &[Lanes], e: &[Lanes], x: Lanes) -> Lanes {
 
 /// [`householder_tridiagonal`] as a `pulp` operation: compiled once per instruction set, the
 /// best one chosen at run time.
-struct Householder<'a> {
-    a: &'a mut [Lanes],
+struct Householder<'a, const L: usize> {
+    a: &'a mut [Lanes<L>],
     n: usize,
-    d: &'a mut [Lanes],
-    e: &'a mut [Lanes],
+    d: &'a mut [Lanes<L>],
+    e: &'a mut [Lanes<L>],
 }
 
-impl pulp::WithSimd for Householder<'_> {
+impl<const L: usize> pulp::WithSimd for Householder<'_, L> {
     type Output = ();
 
     #[inline(always)]
@@ -299,12 +303,17 @@ impl pulp::WithSimd for Householder<'_> {
     }
 }
 
-/// Reduces the lower triangles of the [`LANES`] matrices in `a` to tridiagonal form by
+/// Reduces the lower triangles of the `L` matrices in `a` to tridiagonal form by
 /// Householder reflections applied from the last row up: `d` receives the diagonals, `e[i]`
 /// the elements `(i, i - 1)`. Every inner loop runs along a row and across the lanes.
 #[inline(always)]
-fn householder_tridiagonal(a: &mut [Lanes], n: usize, d: &mut [Lanes], e: &mut [Lanes]) {
-    let zero = [0.0; LANES];
+fn householder_tridiagonal<const L: usize>(
+    a: &mut [Lanes<L>],
+    n: usize,
+    d: &mut [Lanes<L>],
+    e: &mut [Lanes<L>],
+) {
+    let zero = [0.0; L];
     for i in (1..n).rev() {
         let l = i - 1;
         // Rows 0..i above, row i (the Householder vectors u, built in place) below.
@@ -351,7 +360,7 @@ fn householder_tridiagonal(a: &mut [Lanes], n: usize, d: &mut [Lanes], e: &mut [
             *pj = mul(*pj, h_inverse);
             f = add(f, mul(*pj, uj));
         }
-        let hh = mul(mul(f, h_inverse), [0.5; LANES]);
+        let hh = mul(mul(f, h_inverse), [0.5; L]);
         // q = p - K u; A ← A - u qᵀ - q uᵀ (lower triangle only).
         for (pj, &uj) in p.iter_mut().zip(u.iter()) {
             *pj = sub(*pj, mul(hh, uj));
@@ -631,7 +640,7 @@ mod tests {
                 .collect();
             for count in 1..=LANES {
                 // Lane by lane (through the entries), in reverse order to move each matrix.
-                let mut batch = Batch::new(n);
+                let mut batch = Batch::<LANES>::new(n);
                 for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
                     for lane in 0..LANES {
                         entry[lane] = matrices[(LANES - 1 - lane) % count][idx];
@@ -644,8 +653,16 @@ mod tests {
                     assert_eq!(values[lane], singles[(LANES - 1 - lane) % count], "k = {k}");
                 }
             }
+            // A batch four wide gives the same answers as one eight wide and one lane alone.
+            let mut batch = Batch::<4>::new(n);
+            for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
+                *entry = std::array::from_fn(|lane| matrices[lane][idx]);
+            }
+            let mut values = vec![Vec::new(); 4];
+            assert_eq!(batch.lowest_eigenvalues(k, 4, &mut values), [true; 4]);
+            assert_eq!(values[..], singles[..4], "k = {k}");
             // fill_linear with A₁ = 0 gives the same matrices.
-            let mut batch = Batch::new(n);
+            let mut batch = Batch::<LANES>::new(n);
             batch.fill_linear(&matrices[2], 1.0, &zero, &[0.0, 1.0]);
             let mut values = vec![Vec::new(); 2];
             assert_eq!(
@@ -667,7 +684,7 @@ mod tests {
         let mut base = Vec::new();
         assert!(symmetric_eigenvalues(&a0, n, &mut base));
         let ts = [0.0, 0.5, 7.0];
-        let mut batch = Batch::new(n);
+        let mut batch = Batch::<LANES>::new(n);
         batch.fill_linear(&a0, 1.0, &identity, &ts);
         let mut values = vec![Vec::new(); 3];
         assert_eq!(batch.lowest_eigenvalues(3, 3, &mut values)[..3], [true; 3]);
@@ -727,7 +744,7 @@ mod tests {
         let good = dense(n, 0.9);
         let mut single = Vec::new();
         assert!(lowest_eigenvalues(&good, n, 3, &mut single));
-        let mut batch = Batch::new(n);
+        let mut batch = Batch::<LANES>::new(n);
         for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
             *entry = [good[idx]; LANES];
             entry[1] = if idx == 3 * n + 1 {
