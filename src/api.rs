@@ -596,6 +596,12 @@ async fn track_metrics(req: Request, next: Next) -> Response {
         .extensions()
         .get::<MatchedPath>()
         .map_or_else(|| "unmatched".to_string(), |p| p.as_str().to_string());
+    // The path itself only where no route matched (it is the route otherwise).
+    let path = req
+        .extensions()
+        .get::<MatchedPath>()
+        .is_none()
+        .then(|| req.uri().path().to_string());
     let method = req.method().to_string();
     let request_id = req.headers().get("x-request-id").cloned();
     let mut response = next.run(req).await;
@@ -616,6 +622,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
         tracing::error!(
             method,
             route,
+            path,
             status = status.as_u16(),
             latency_ms = seconds * 1e3,
             request_id = id,
@@ -625,6 +632,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
         tracing::info!(
             method,
             route,
+            path,
             status = status.as_u16(),
             latency_ms = seconds * 1e3,
             request_id = id,
