@@ -219,22 +219,15 @@ fn render<R: serde::Serialize>(
 }
 
 fn json_body<T: serde::Serialize>(value: &T) -> Result<String, ApiError> {
-    json_body_sized(value, 256)
+    serde_json::to_string(value).map_err(|e| encoding_failed(&e))
 }
 
-/// [`json_body`] into a buffer of `capacity` bytes to start with: a table's rows are written
-/// without the buffer growing (and being copied) ten times on the way.
-fn json_body_sized<T: serde::Serialize>(value: &T, capacity: usize) -> Result<String, ApiError> {
-    let failed = |e: &dyn std::fmt::Display| {
-        ApiError::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "internal",
-            format!("encoding failed: {e}"),
-        )
-    };
-    let mut buffer = Vec::with_capacity(capacity);
-    serde_json::to_writer(&mut buffer, value).map_err(|e| failed(&e))?;
-    String::from_utf8(buffer).map_err(|e| failed(&e))
+fn encoding_failed(e: &dyn std::fmt::Display) -> ApiError {
+    ApiError::new(
+        StatusCode::INTERNAL_SERVER_ERROR,
+        "internal",
+        format!("encoding failed: {e}"),
+    )
 }
 
 /// `POST /v1/frequencies` (JSON or CSV).
@@ -252,7 +245,10 @@ async fn frequencies(
     .await?;
     Ok(match format {
         Format::Csv => respond(format, views::frequencies_csv(&response)),
-        _ => respond(format, json_body_sized(&response, response.size_hint())?),
+        _ => {
+            let body = response.to_json().map_err(|e| encoding_failed(&e))?;
+            ([(header::CONTENT_TYPE, format.media_type())], body).into_response()
+        }
     })
 }
 

@@ -1,6 +1,10 @@
 //! The response body of `POST /v1/frequencies`: one table per method, one row per speed, every
 //! speed in three forms and every frequency dimensionless and (for physical requests) in rad/s
 //! and Hz. Field names are part of the public contract: add, never rename.
+//!
+//! [`FrequencyResponse::to_json`] writes the body by hand, byte for byte what `serde_json`
+//! writes from the `Serialize` derives (tested): the rows are most of the answer, and serde's
+//! per-field machinery cost about as much as formatting the numbers themselves.
 
 use serde::Serialize;
 
@@ -22,6 +26,61 @@ pub struct FrequencyResponse {
 }
 
 impl FrequencyResponse {
+    /// The JSON encoding, identical to `serde_json::to_vec(self)` (the test below holds it to
+    /// that), with the rows written directly.
+    pub fn to_json(&self) -> Result<Vec<u8>, serde_json::Error> {
+        let mut out = Vec::with_capacity(self.size_hint());
+        out.extend_from_slice(b"{\"parameters\":");
+        serde_json::to_writer(&mut out, &self.parameters)?;
+        out.extend_from_slice(b",\"units\":");
+        serde_json::to_writer(&mut out, &self.units)?;
+        if let Some(stations) = &self.mode_shape_stations {
+            out.extend_from_slice(b",\"mode_shape_stations\":");
+            numbers(&mut out, stations);
+        }
+        out.extend_from_slice(b",\"tables\":[");
+        for (i, table) in self.tables.iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            out.extend_from_slice(b"{\"method\":");
+            serde_json::to_writer(&mut out, table.method)?;
+            out.extend_from_slice(b",\"discretization\":");
+            serde_json::to_writer(&mut out, &table.discretization)?;
+            out.extend_from_slice(b",\"dofs\":");
+            integer(&mut out, table.dofs);
+            out.extend_from_slice(b",\"num_frequencies\":");
+            integer(&mut out, table.num_frequencies);
+            out.extend_from_slice(b",\"cache\":");
+            serde_json::to_writer(&mut out, table.cache)?;
+            out.extend_from_slice(b",\"rows\":");
+            rows(&mut out, &table.rows)?;
+            out.push(b'}');
+        }
+        out.push(b']');
+        if let Some(reference) = &self.reference {
+            out.extend_from_slice(b",\"reference\":{\"how\":");
+            serde_json::to_writer(&mut out, reference.how)?;
+            out.extend_from_slice(b",\"nodes\":");
+            integer(&mut out, reference.nodes);
+            out.extend_from_slice(b",\"converged\":");
+            out.extend_from_slice(if reference.converged {
+                b"true"
+            } else {
+                b"false"
+            });
+            out.extend_from_slice(b",\"last_change\":");
+            number(&mut out, reference.last_change);
+            out.extend_from_slice(b",\"tolerance\":");
+            number(&mut out, reference.tolerance);
+            out.extend_from_slice(b",\"rows\":");
+            rows(&mut out, &reference.rows)?;
+            out.push(b'}');
+        }
+        out.push(b'}');
+        Ok(out)
+    }
+
     /// About the size of the JSON encoding in bytes (a little over, for the default tables), to
     /// size the output buffer once: 24 bytes per number, 160 per row for the names.
     pub fn size_hint(&self) -> usize {
@@ -170,4 +229,227 @@ pub struct Row {
     /// Coupled models: `"axial"` or `"bending"` per mode (the larger energy share).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mode_types: Option<Vec<&'static str>>,
+}
+
+/// A number as `serde_json` writes it: shortest round-trip digits (`zmij`, as serde_json uses),
+/// `null` when not finite.
+fn number(out: &mut Vec<u8>, x: f64) {
+    if x.is_finite() {
+        out.extend_from_slice(zmij::Buffer::new().format_finite(x).as_bytes());
+    } else {
+        out.extend_from_slice(b"null");
+    }
+}
+
+fn integer(out: &mut Vec<u8>, x: usize) {
+    use std::io::Write;
+    // Writing to a Vec cannot fail.
+    let _ = write!(out, "{x}");
+}
+
+fn numbers(out: &mut Vec<u8>, xs: &[f64]) {
+    out.push(b'[');
+    for (i, &x) in xs.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        number(out, x);
+    }
+    out.push(b']');
+}
+
+fn optional_numbers(out: &mut Vec<u8>, xs: &[Option<f64>]) {
+    out.push(b'[');
+    for (i, x) in xs.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        match x {
+            Some(x) => number(out, *x),
+            None => out.extend_from_slice(b"null"),
+        }
+    }
+    out.push(b']');
+}
+
+fn rows(out: &mut Vec<u8>, rows: &[Row]) -> Result<(), serde_json::Error> {
+    out.push(b'[');
+    for (i, row) in rows.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        // Every field, in declaration order, skipped exactly where the derive skips it.
+        let Row {
+            speed_ratio,
+            angular_speed,
+            rpm,
+            frequencies,
+            eigenvalues,
+            frequencies_rad_s,
+            frequencies_hz,
+            stable,
+            unstable_modes,
+            deviations,
+            mode_shapes,
+            axial_fractions,
+            mode_types,
+        } = row;
+        out.extend_from_slice(b"{\"speed_ratio\":");
+        number(out, *speed_ratio);
+        if let Some(x) = angular_speed {
+            out.extend_from_slice(b",\"angular_speed\":");
+            number(out, *x);
+        }
+        if let Some(x) = rpm {
+            out.extend_from_slice(b",\"rpm\":");
+            number(out, *x);
+        }
+        out.extend_from_slice(b",\"frequencies\":");
+        optional_numbers(out, frequencies);
+        out.extend_from_slice(b",\"eigenvalues\":");
+        numbers(out, eigenvalues);
+        if let Some(xs) = frequencies_rad_s {
+            out.extend_from_slice(b",\"frequencies_rad_s\":");
+            optional_numbers(out, xs);
+        }
+        if let Some(xs) = frequencies_hz {
+            out.extend_from_slice(b",\"frequencies_hz\":");
+            optional_numbers(out, xs);
+        }
+        out.extend_from_slice(if *stable {
+            b",\"stable\":true"
+        } else {
+            b",\"stable\":false"
+        });
+        out.extend_from_slice(b",\"unstable_modes\":[");
+        for (j, m) in unstable_modes.iter().enumerate() {
+            if j > 0 {
+                out.push(b',');
+            }
+            integer(out, *m);
+        }
+        out.push(b']');
+        if let Some(xs) = deviations {
+            out.extend_from_slice(b",\"deviations\":");
+            optional_numbers(out, xs);
+        }
+        if let Some(shapes) = mode_shapes {
+            out.extend_from_slice(b",\"mode_shapes\":");
+            serde_json::to_writer(&mut *out, shapes)?;
+        }
+        if let Some(xs) = axial_fractions {
+            out.extend_from_slice(b",\"axial_fractions\":");
+            numbers(out, xs);
+        }
+        if let Some(types) = mode_types {
+            out.extend_from_slice(b",\"mode_types\":");
+            serde_json::to_writer(&mut *out, types)?;
+        }
+        out.push(b'}');
+    }
+    out.push(b']');
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Numbers that exercise the formatter: signed zeros, integers, tiny and huge exponents,
+    /// subnormals, non-finite values (null), and many pseudo-random bit patterns.
+    fn awkward_numbers() -> Vec<f64> {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -2.0,
+            0.1,
+            1e-7,
+            1e21,
+            1e22,
+            123456789012345680.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..2000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            xs.push(f64::from_bits(state));
+        }
+        xs
+    }
+
+    fn row(xs: &[f64], full: bool) -> Row {
+        let some = |x: f64| (x > 0.0).then_some(x);
+        Row {
+            speed_ratio: xs[0],
+            angular_speed: full.then_some(xs[1]),
+            rpm: full.then_some(xs[2]),
+            frequencies: xs.iter().map(|&x| some(x)).collect(),
+            eigenvalues: xs.to_vec(),
+            frequencies_rad_s: full.then(|| xs.iter().map(|&x| some(x)).collect()),
+            frequencies_hz: full.then(|| xs.iter().rev().map(|&x| some(x)).collect()),
+            stable: !full,
+            unstable_modes: if full { vec![0, 3, 12] } else { Vec::new() },
+            deviations: full.then(|| xs.iter().map(|&x| some(-x)).collect()),
+            mode_shapes: full.then(|| vec![xs.to_vec(), Vec::new()]),
+            axial_fractions: full.then(|| xs.to_vec()),
+            mode_types: full.then(|| vec!["axial", "bending"]),
+        }
+    }
+
+    #[test]
+    fn the_hand_written_encoding_is_serde_json_byte_for_byte() {
+        let xs = awkward_numbers();
+        for full in [false, true] {
+            let rows: Vec<Row> = xs.chunks(7).map(|c| row(c, full)).collect();
+            let table = |method: &'static str| Table {
+                method,
+                discretization: serde_json::json!({ "nodes": 11, "support_nodes": 4 }),
+                dofs: 20,
+                num_frequencies: 7,
+                cache: "hit",
+                rows: rows.clone(),
+            };
+            let response = FrequencyResponse {
+                parameters: Parameters {
+                    nu: xs[20],
+                    time_scale: full.then_some(0.85),
+                    hub_ratio: 0.5,
+                    tip_mass_ratio: -0.0,
+                    bending: "chordwise",
+                    coupling: "bending",
+                    gradient_index: full.then_some(f64::NAN),
+                },
+                units: Units::default(),
+                mode_shape_stations: full.then(|| xs[..50].to_vec()),
+                tables: if full {
+                    vec![table("amm"), table("pim")]
+                } else {
+                    vec![table("fem")]
+                },
+                reference: full.then(|| ReferenceTable {
+                    how: "refinement",
+                    nodes: 41,
+                    converged: true,
+                    last_change: 7.9e-10,
+                    tolerance: 1e-9,
+                    rows: rows[..3].to_vec(),
+                }),
+            };
+            let expected = serde_json::to_vec(&response).expect("serde encodes");
+            let written = response.to_json().expect("encodes");
+            assert!(
+                written == expected,
+                "full = {full}: first difference at byte {:?}",
+                written.iter().zip(&expected).position(|(a, b)| a != b)
+            );
+        }
+    }
 }

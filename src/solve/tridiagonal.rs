@@ -6,13 +6,13 @@
 //! dense path serves (a few to a few hundred DOFs) and for what the service asks of it: the
 //! lowest few eigenvalues of the same operator family `A(γ) = ν K̄' + γ² B` at several speeds.
 //! A [`Batch`] holds `L` matrices entry by entry (`[f64; L]` per entry; the solver uses widths
-//! 1, 4 and [`LANES`]), so that the Householder reduction runs on all of them at once, one SIMD
-//! lane per matrix (AVX2 where
-//! the processor has it, detected at run time by `pulp`; the same IEEE operations either way,
-//! no fused multiply-add, so the answers do not depend on the processor). The QL iterations are
-//! scalar (each matrix deflates at its own pace) and run interleaved, step by step: a step is a
-//! latency-bound chain of a square root and a division, and several independent chains share
-//! the time of one. Each matrix gets exactly the arithmetic it would get alone, so the answer
+//! 1, 4 and [`LANES`]), so that the Householder reduction, the finiteness probe and the Sturm
+//! check run on all of them at once, one SIMD lane per matrix (AVX-512 or AVX2 where the
+//! processor has it, chosen at run time by `pulp`; the same IEEE operations either way, no
+//! fused multiply-add, so the answers do not depend on the processor). The QL iterations are
+//! scalar (each matrix deflates at its own pace) and run interleaved in lock step: a rotation
+//! is a latency-bound chain of a square root and a division, and independent chains share the
+//! time of one. Each matrix gets exactly the arithmetic it would get alone, so the answer
 //! for a speed does not depend on its lane, the batch's width or the other speeds of the batch.
 //!
 //! Backward stable like any Householder/QL solver: the absolute error of each eigenvalue is a
