@@ -719,6 +719,66 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+
+        /// Random symmetric matrices (some entries exactly zero, scales far apart) in a batch of
+        /// random fill: every lane agrees with faer's general solver to round-off.
+        #[test]
+        fn a_batch_agrees_with_faer(
+            n in 1usize..24,
+            count in 1usize..=LANES,
+            k_fraction in 0.0f64..1.0,
+            seed in proptest::prelude::any::<u64>(),
+        ) {
+            let k = 1 + ((n - 1) as f64 * k_fraction) as usize;
+            let mut state = seed | 1;
+            let mut next = move || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            let matrices: Vec<faer::Mat<f64>> = (0..count)
+                .map(|_| {
+                    let mut m = faer::Mat::<f64>::zeros(n, n);
+                    for i in 0..n {
+                        for j in 0..=i {
+                            let r = next();
+                            let x = if r % 5 == 0 {
+                                0.0
+                            } else {
+                                ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+                                    * 10f64.powi((r % 7) as i32 - 3)
+                            };
+                            m[(i, j)] = x;
+                            m[(j, i)] = x;
+                        }
+                    }
+                    m
+                })
+                .collect();
+            let mut batch = Batch::<LANES>::new(n);
+            for (idx, entry) in batch.entries_mut().iter_mut().enumerate() {
+                *entry = std::array::from_fn(|lane| matrices[lane % count][(idx / n, idx % n)]);
+            }
+            let mut values = vec![Vec::new(); LANES];
+            let ok = batch.lowest_eigenvalues(k, count, &mut values);
+            for (lane, m) in matrices.iter().enumerate() {
+                proptest::prop_assert!(ok[lane]);
+                let expected = m.self_adjoint_eigenvalues(faer::Side::Lower).expect("faer converges");
+                let norm = expected.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+                for (v, w) in values[lane].iter().zip(&expected[..k]) {
+                    proptest::prop_assert!(
+                        (v - w).abs() <= 1e-13 * n as f64 * norm.max(f64::MIN_POSITIVE),
+                        "n = {n}, k = {k}, lane {lane}: {v} vs {w}"
+                    );
+                }
+                proptest::prop_assert_eq!(values[lane].len(), k);
+            }
+        }
+    }
+
     #[test]
     fn the_sturm_check_catches_a_high_eigenvalue_deflated_first() {
         // Diagonal with the largest entry on top: the QL iteration deflates 100 first; the
