@@ -4,8 +4,9 @@
 use std::io::Read;
 use std::net::SocketAddr;
 use std::process::ExitCode;
+use std::time::Duration;
 
-use axum::serve::ListenerExt;
+use axum::serve::Listener;
 use clap::{Parser, Subcommand, ValueEnum};
 use spinmodes::api::compute::{render_text, solve_study};
 use spinmodes::api::error::parse_json;
@@ -73,7 +74,8 @@ struct ServeArgs {
     /// Largest total work per request, Σ speeds × cost per speed (see `GET /v1/methods`).
     #[arg(long, env = "SPINMODES_MAX_WORK", default_value_t = Limits::default().max_work)]
     max_work: f64,
-    /// Async worker threads (0: one per core). Heavy requests run on a separate blocking pool.
+    /// Worker threads, each a single-threaded runtime serving the connections handed to it
+    /// round robin (0: one per core). Heavy requests run on a separate blocking pool.
     #[arg(long, env = "SPINMODES_WORKERS", default_value_t = 0)]
     workers: usize,
     /// Heavy requests solved at once.
@@ -173,47 +175,151 @@ fn serve(args: ServeArgs) -> ExitCode {
         LogFormat::Json => builder.json().init(),
         LogFormat::Text => builder.init(),
     }
-    let mut builder = tokio::runtime::Builder::new_multi_thread();
-    if args.workers > 0 {
-        builder.worker_threads(args.workers);
-    }
-    let runtime = match builder.enable_all().build() {
+    let threads = if args.workers > 0 {
+        args.workers
+    } else {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    };
+    // The acceptor and the signal handlers run here; each worker thread runs its own
+    // single-threaded runtime and serves the connections handed to it, so that a request is
+    // read, solved and answered on one thread with no hand-off between threads (a connection
+    // is handed over once, round robin). Heavy requests still go to a blocking pool, bounded by
+    // the shared gates in the state.
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
         Ok(rt) => rt,
         Err(err) => {
             eprintln!("spinmodes: cannot start the runtime: {err}");
             return ExitCode::FAILURE;
         }
     };
-    runtime.block_on(async move {
-        let listener = match tokio::net::TcpListener::bind(args.addr).await {
-            Ok(l) => l,
+    let listener = match runtime.block_on(tokio::net::TcpListener::bind(args.addr)) {
+        Ok(l) => l,
+        Err(err) => {
+            tracing::error!(addr = %args.addr, "cannot bind: {err}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let state = AppState::new(args.cache_bytes, args.limits());
+    let (stop, stopped) = tokio::sync::watch::channel(false);
+    let mut queues = Vec::with_capacity(threads);
+    let mut handles = Vec::with_capacity(threads);
+    for i in 0..threads {
+        let (queue, connections) = tokio::sync::mpsc::unbounded_channel();
+        let (state, stopped) = (state.clone(), stopped.clone());
+        let spawned = std::thread::Builder::new()
+            .name(format!("spinmodes-worker-{i}"))
+            .spawn(move || serve_connections(connections, state, stopped));
+        match spawned {
+            Ok(handle) => handles.push(handle),
             Err(err) => {
-                tracing::error!(addr = %args.addr, "cannot bind: {err}");
+                eprintln!("spinmodes: cannot start a worker thread: {err}");
                 return ExitCode::FAILURE;
             }
+        }
+        queues.push(queue);
+    }
+    let addr = listener.local_addr().map_or(args.addr, |a| a);
+    tracing::info!(addr = %addr, threads, "spinmodes listening");
+    runtime.block_on(async move {
+        let accept = async {
+            let mut next = 0;
+            loop {
+                match listener.accept().await {
+                    Ok((tcp, peer)) => {
+                        // Re-registered with the worker's own reactor there.
+                        if let Ok(tcp) = tcp.into_std() {
+                            let _ = queues[next % queues.len()].send((tcp, peer));
+                            next += 1;
+                        }
+                    }
+                    // Out of descriptors and the like: back off, as axum's own listener does.
+                    Err(err) => {
+                        tracing::warn!("accept failed: {err}");
+                        tokio::time::sleep(Duration::from_millis(50)).await;
+                    }
+                }
+            }
         };
-        let state = AppState::new(args.cache_bytes, args.limits());
-        tracing::info!(addr = %args.addr, "spinmodes listening");
-        // Responses go out as soon as they are written (no Nagle delay behind an unacknowledged
-        // segment of the previous response on a kept-alive connection).
-        let listener = listener.tap_io(|tcp| {
-            if let Err(err) = tcp.set_nodelay(true) {
-                tracing::warn!("cannot set TCP_NODELAY: {err}");
-            }
-        });
-        let served = axum::serve(listener, app(state))
-            .with_graceful_shutdown(shutdown_signal())
-            .await;
-        match served {
-            Ok(()) => {
-                tracing::info!("shut down cleanly");
-                ExitCode::SUCCESS
-            }
-            Err(err) => {
+        tokio::select! {
+            () = accept => {}
+            () = shutdown_signal() => {}
+        }
+        // Leaving here drops the listener: new connections are refused from now on.
+    });
+    let _ = stop.send(true);
+    let mut code = ExitCode::SUCCESS;
+    for handle in handles {
+        match handle.join() {
+            Ok(Ok(())) => {}
+            Ok(Err(err)) => {
                 tracing::error!("server error: {err}");
-                ExitCode::FAILURE
+                code = ExitCode::FAILURE;
+            }
+            Err(_) => code = ExitCode::FAILURE,
+        }
+    }
+    if code == ExitCode::SUCCESS {
+        tracing::info!("shut down cleanly");
+    }
+    code
+}
+
+/// Connections handed to one worker thread, as an axum [`Listener`].
+struct Handed {
+    connections: tokio::sync::mpsc::UnboundedReceiver<(std::net::TcpStream, SocketAddr)>,
+}
+
+impl Listener for Handed {
+    type Io = tokio::net::TcpStream;
+    type Addr = SocketAddr;
+
+    async fn accept(&mut self) -> (Self::Io, Self::Addr) {
+        loop {
+            let Some((tcp, peer)) = self.connections.recv().await else {
+                // The acceptor has stopped: no more connections (shutdown is under way).
+                return std::future::pending().await;
+            };
+            match tokio::net::TcpStream::from_std(tcp) {
+                Ok(tcp) => {
+                    // Responses go out as soon as they are written (no Nagle delay behind an
+                    // unacknowledged segment of the previous response on a kept-alive
+                    // connection).
+                    if let Err(err) = tcp.set_nodelay(true) {
+                        tracing::warn!("cannot set TCP_NODELAY: {err}");
+                    }
+                    return (tcp, peer);
+                }
+                Err(err) => tracing::warn!("cannot take a connection: {err}"),
             }
         }
+    }
+
+    fn local_addr(&self) -> std::io::Result<SocketAddr> {
+        Err(std::io::Error::other(
+            "handed connections have no listening address",
+        ))
+    }
+}
+
+/// One worker: a single-threaded runtime serving `app(state)` on the connections handed to it
+/// until `stopped` turns true, then finishing the requests in flight.
+fn serve_connections(
+    connections: tokio::sync::mpsc::UnboundedReceiver<(std::net::TcpStream, SocketAddr)>,
+    state: AppState,
+    mut stopped: tokio::sync::watch::Receiver<bool>,
+) -> std::io::Result<()> {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
+    runtime.block_on(async move {
+        axum::serve(Handed { connections }, app(state))
+            .with_graceful_shutdown(async move {
+                let _ = stopped.wait_for(|stop| *stop).await;
+            })
+            .await
     })
 }
 
