@@ -200,7 +200,7 @@ fn negotiate(headers: &HeaderMap, default: Format, offered: &[Format]) -> Result
     ))
 }
 
-fn respond(format: Format, body: String) -> Response {
+fn respond(format: Format, body: impl IntoResponse) -> Response {
     ([(header::CONTENT_TYPE, format.media_type())], body).into_response()
 }
 
@@ -245,10 +245,7 @@ async fn frequencies(
     .await?;
     Ok(match format {
         Format::Csv => respond(format, views::frequencies_csv(&response)),
-        _ => {
-            let body = response.to_json().map_err(|e| encoding_failed(&e))?;
-            ([(header::CONTENT_TYPE, format.media_type())], body).into_response()
-        }
+        _ => respond(format, response.to_json().map_err(|e| encoding_failed(&e))?),
     })
 }
 
@@ -588,16 +585,11 @@ async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
 /// One event and no span per request: a span per request cost about as much again.
 async fn track_metrics(req: Request, next: Next) -> Response {
     let start = Instant::now();
-    let route = req
-        .extensions()
-        .get::<MatchedPath>()
-        .map_or_else(|| "unmatched".to_string(), |p| p.as_str().to_string());
     // The path itself only where no route matched (it is the route otherwise).
-    let path = req
-        .extensions()
-        .get::<MatchedPath>()
-        .is_none()
-        .then(|| req.uri().path().to_string());
+    let (route, path) = match req.extensions().get::<MatchedPath>() {
+        Some(matched) => (matched.as_str().to_string(), None),
+        None => ("unmatched".to_string(), Some(req.uri().path().to_string())),
+    };
     let method = req.method().to_string();
     let request_id = req.headers().get("x-request-id").cloned();
     let mut response = next.run(req).await;

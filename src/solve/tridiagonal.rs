@@ -51,7 +51,7 @@ fn reciprocal_or_zero<const L: usize>(x: Lanes<L>) -> Lanes<L> {
 }
 
 /// `L` symmetric `n × n` matrices and the scratch space to find their lowest
-/// eigenvalues, reusable (no allocation after the first use at a size).
+/// eigenvalues.
 #[derive(Debug, Clone)]
 pub struct Batch<const L: usize = LANES> {
     n: usize,
@@ -73,28 +73,13 @@ struct Tridiagonal {
 impl<const L: usize> Batch<L> {
     /// A batch of `n × n` matrices (entries zero).
     pub fn new(n: usize) -> Self {
-        let mut batch = Self {
-            n: 0,
-            a: Vec::new(),
-            diagonal: Vec::new(),
-            off_diagonal: Vec::new(),
+        Self {
+            n,
+            a: vec![[0.0; L]; n * n],
+            diagonal: vec![[0.0; L]; n],
+            off_diagonal: vec![[0.0; L]; n],
             lanes: std::array::from_fn(|_| Tridiagonal::default()),
-        };
-        batch.resize(n);
-        batch
-    }
-
-    fn resize(&mut self, n: usize) {
-        self.n = n;
-        self.a.clear();
-        self.a.resize(n * n, [0.0; L]);
-        self.diagonal.resize(n, [0.0; L]);
-        self.off_diagonal.resize(n, [0.0; L]);
-    }
-
-    /// The matrix size `n`.
-    pub fn dofs(&self) -> usize {
-        self.n
+        }
     }
 
     /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
@@ -258,8 +243,9 @@ pub fn symmetric_eigenvalues(a: &[f64], n: usize, values: &mut Vec<f64>) -> bool
 pub fn lowest_eigenvalues(a: &[f64], n: usize, k: usize, values: &mut Vec<f64>) -> bool {
     assert_eq!(a.len(), n * n, "matrix buffer must be n × n");
     let mut batch = Batch::<1>::new(n);
-    let zero = vec![0.0; n * n];
-    batch.fill_linear(a, 1.0, &zero, &[0.0]);
+    for (entry, &x) in batch.entries_mut().iter_mut().zip(a) {
+        *entry = [x];
+    }
     let ok = batch.lowest_eigenvalues(k, 1, std::slice::from_mut(values));
     ok[0]
 }
