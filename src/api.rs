@@ -585,12 +585,10 @@ async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
 /// One event and no span per request: a span per request cost about as much again.
 async fn track_metrics(req: Request, next: Next) -> Response {
     let start = Instant::now();
+    let matched = req.extensions().get::<MatchedPath>().cloned();
     // The path itself only where no route matched (it is the route otherwise).
-    let (route, path) = match req.extensions().get::<MatchedPath>() {
-        Some(matched) => (matched.as_str().to_string(), None),
-        None => ("unmatched".to_string(), Some(req.uri().path().to_string())),
-    };
-    let method = req.method().to_string();
+    let path = matched.is_none().then(|| req.uri().path().to_string());
+    let method = req.method().clone();
     let request_id = req.headers().get("x-request-id").cloned();
     let mut response = next.run(req).await;
     let status = response.status();
@@ -602,13 +600,14 @@ async fn track_metrics(req: Request, next: Next) -> Response {
             .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
     }
     let seconds = start.elapsed().as_secs_f64();
+    let route = matched.as_ref().map_or("unmatched", MatchedPath::as_str);
     let id = request_id
         .as_ref()
         .and_then(|v| v.to_str().ok())
         .unwrap_or("-");
     if status.is_server_error() {
         tracing::error!(
-            method,
+            method = method.as_str(),
             route,
             path,
             status = status.as_u16(),
@@ -618,7 +617,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
         );
     } else {
         tracing::info!(
-            method,
+            method = method.as_str(),
             route,
             path,
             status = status.as_u16(),
@@ -627,12 +626,115 @@ async fn track_metrics(req: Request, next: Next) -> Response {
             "request"
         );
     }
-    let labels = [
-        ("route", route),
-        ("method", method),
-        ("status", status.as_u16().to_string()),
-    ];
-    metrics::counter!("spinmodes_http_requests_total", &labels).increment(1);
-    metrics::histogram!("spinmodes_http_request_duration_seconds", &labels[..2]).record(seconds);
+    REQUEST_METRICS.with_borrow_mut(|m| m.record(route, &method, status.as_u16(), seconds));
     response
+}
+
+thread_local! {
+    static REQUEST_METRICS: std::cell::RefCell<RequestMetrics> = Default::default();
+}
+
+/// Most label sets (route, method, status) whose handles a thread keeps; beyond them (odd
+/// methods, many statuses) requests are still counted, through the registry's lookup.
+const MAX_KEPT_LABEL_SETS: usize = 64;
+
+/// A thread's handles of `spinmodes_http_requests_total` (route, method, status) and
+/// `spinmodes_http_request_duration_seconds` (route, method): registering the labels with the
+/// recorder on every request cost ~2.5 % of the service's CPU under load.
+#[derive(Default)]
+struct RequestMetrics {
+    kept: Vec<RequestHandles>,
+}
+
+struct RequestHandles {
+    route: String,
+    method: axum::http::Method,
+    status: u16,
+    requests: metrics::Counter,
+    duration: metrics::Histogram,
+}
+
+impl RequestMetrics {
+    fn record(&mut self, route: &str, method: &axum::http::Method, status: u16, seconds: f64) {
+        let kept = self
+            .kept
+            .iter()
+            .position(|h| h.status == status && h.method == method && h.route == route);
+        let handles = match kept {
+            Some(i) => &self.kept[i],
+            None => {
+                let handles = RequestHandles::register(route, method, status);
+                if self.kept.len() == MAX_KEPT_LABEL_SETS {
+                    return handles.record(seconds);
+                }
+                self.kept.push(handles);
+                &self.kept[self.kept.len() - 1]
+            }
+        };
+        handles.record(seconds);
+    }
+}
+
+impl RequestHandles {
+    fn register(route: &str, method: &axum::http::Method, status: u16) -> Self {
+        let labels = [
+            ("route", route.to_string()),
+            ("method", method.to_string()),
+            ("status", status.to_string()),
+        ];
+        Self {
+            route: route.to_string(),
+            method: method.clone(),
+            status,
+            requests: metrics::counter!("spinmodes_http_requests_total", &labels),
+            duration: metrics::histogram!("spinmodes_http_request_duration_seconds", &labels[..2]),
+        }
+    }
+
+    fn record(&self, seconds: f64) {
+        self.requests.increment(1);
+        self.duration.record(seconds);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The kept handles count exactly what the registry would: per label set, also past the
+    /// number of label sets a thread keeps.
+    #[test]
+    fn kept_request_handles_count_every_request() {
+        let recorder = PrometheusBuilder::new().build_recorder();
+        let handle = recorder.handle();
+        metrics::with_local_recorder(&recorder, || {
+            let mut kept = RequestMetrics::default();
+            let post = axum::http::Method::POST;
+            for _ in 0..5 {
+                kept.record("/v1/frequencies", &post, 200, 0.001);
+            }
+            kept.record("/v1/frequencies", &post, 422, 0.001);
+            kept.record("/v1/frequencies", &axum::http::Method::GET, 405, 0.001);
+            for round in 0..2 {
+                for status in 0..(MAX_KEPT_LABEL_SETS as u16 + 10) {
+                    kept.record("/healthz", &post, 1000 + status, 0.001 * f64::from(round));
+                }
+            }
+            assert_eq!(kept.kept.len(), MAX_KEPT_LABEL_SETS);
+        });
+        let text = handle.render();
+        let count = |labels: &str| {
+            text.lines()
+                .find(|l| l.starts_with("spinmodes_http_requests_total{") && l.contains(labels))
+                .and_then(|l| l.rsplit(' ').next())
+                .map(|v| v.parse::<f64>().unwrap())
+        };
+        let frequencies = "route=\"/v1/frequencies\",method=\"POST\"";
+        assert_eq!(count(&format!("{frequencies},status=\"200\"")), Some(5.0));
+        assert_eq!(count(&format!("{frequencies},status=\"422\"")), Some(1.0));
+        assert_eq!(count("method=\"GET\",status=\"405\""), Some(1.0));
+        let last = 1000 + MAX_KEPT_LABEL_SETS + 9;
+        assert_eq!(count(&format!("status=\"{last}\"")), Some(2.0), "{text}");
+        assert_eq!(count("status=\"1000\""), Some(2.0));
+    }
 }

@@ -219,37 +219,41 @@ impl ModalSystem {
         k: usize,
     ) -> Result<Vec<SpeedSolution>, ModelError> {
         let n = self.dofs();
-        let s = problem.bending.softening();
-        // Per request, row-major lower triangles: K̄' and B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'.
-        let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
-        let (mut stiffness, mut stiffening) = (vec![0.0; n * n], vec![0.0; n * n]);
-        for i in 0..n {
-            for j in 0..=i {
-                stiffness[i * n + j] = self.stiffness[(i, j)];
-                stiffening[i * n + j] = problem.hub_ratio * self.hub_stiffening[(i, j)]
-                    + self.spin_stiffening[(i, j)]
-                    + tip * self.slope_gram[(i, j)];
+        DENSE_SCRATCH.with_borrow_mut(|scratch| {
+            // Per request, row-major lower triangles: K̄' and B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'.
+            let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
+            let (stiffness, stiffening) = (&mut scratch.stiffness, &mut scratch.stiffening);
+            stiffness.resize(n * n, 0.0);
+            stiffening.resize(n * n, 0.0);
+            for i in 0..n {
+                for j in 0..=i {
+                    stiffness[i * n + j] = self.stiffness[(i, j)];
+                    stiffening[i * n + j] = problem.hub_ratio * self.hub_stiffening[(i, j)]
+                        + self.spin_stiffening[(i, j)]
+                        + tip * self.slope_gram[(i, j)];
+                }
             }
-        }
-        let family = LinearFamily {
-            n,
-            k,
-            softening: s,
-            nu: problem.nu,
-            stiffness: &stiffness,
-            stiffening: &stiffening,
-        };
-        let mut out = Vec::with_capacity(speed_ratios.len());
-        for chunk in speed_ratios.chunks(tridiagonal::LANES) {
-            // A batch costs its width whatever the number of matrices in it: one speed alone
-            // (a Campbell refinement, a single-speed request) is solved one lane wide.
-            match chunk.len() {
-                1 => family.solve::<1>(chunk, &mut out)?,
-                2..=4 => family.solve::<4>(chunk, &mut out)?,
-                _ => family.solve::<{ tridiagonal::LANES }>(chunk, &mut out)?,
+            let family = LinearFamily {
+                n,
+                k,
+                softening: problem.bending.softening(),
+                nu: problem.nu,
+                stiffness,
+                stiffening,
+            };
+            let (batches, values) = (&mut scratch.batches, &mut scratch.values);
+            let mut out = Vec::with_capacity(speed_ratios.len());
+            for chunk in speed_ratios.chunks(tridiagonal::LANES) {
+                // A batch costs its width whatever the number of matrices in it: one speed
+                // alone (a Campbell refinement, a single-speed request) is solved one lane wide.
+                match chunk.len() {
+                    1 => family.solve(&mut batches.0, values, chunk, &mut out)?,
+                    2..=4 => family.solve(&mut batches.1, values, chunk, &mut out)?,
+                    _ => family.solve(&mut batches.2, values, chunk, &mut out)?,
+                }
             }
-        }
-        Ok(out)
+            Ok(out)
+        })
     }
 }
 
@@ -365,6 +369,26 @@ pub fn solve_cost(discretization: &crate::basis::Discretization) -> f64 {
     }
 }
 
+/// A thread's buffers for the dense path, kept between requests (allocating and zeroing them
+/// per request cost ~4 % of the service's CPU under load): the operators' lower triangles and
+/// one [`tridiagonal::Batch`] per width the solver uses.
+#[derive(Default)]
+struct DenseScratch {
+    stiffness: Vec<f64>,
+    stiffening: Vec<f64>,
+    /// Per lane, the eigenvalues found.
+    values: [Vec<f64>; tridiagonal::LANES],
+    batches: (
+        tridiagonal::Batch<1>,
+        tridiagonal::Batch<4>,
+        tridiagonal::Batch<{ tridiagonal::LANES }>,
+    ),
+}
+
+thread_local! {
+    static DENSE_SCRATCH: std::cell::RefCell<DenseScratch> = Default::default();
+}
+
 /// The dense path's operators `A(γ) = ν K̄' + γ² B` of one request (row-major lower triangles)
 /// and what to take from them: the lowest `k`, reported as `λ - s γ²`.
 struct LinearFamily<'a> {
@@ -381,14 +405,23 @@ impl LinearFamily<'_> {
     /// to `out`.
     fn solve<const L: usize>(
         &self,
+        batch: &mut tridiagonal::Batch<L>,
+        values: &mut [Vec<f64>],
         chunk: &[f64],
         out: &mut Vec<SpeedSolution>,
     ) -> Result<(), ModelError> {
-        let mut batch = tridiagonal::Batch::<L>::new(self.n);
-        let mut values: Vec<Vec<f64>> = (0..L).map(|_| Vec::with_capacity(self.n)).collect();
-        let squares: Vec<f64> = chunk.iter().map(|g| g * g).collect();
-        batch.fill_linear(self.stiffness, self.nu, self.stiffening, &squares);
-        let ok = batch.lowest_eigenvalues(self.k, chunk.len(), &mut values);
+        batch.reshape(self.n);
+        let mut squares = [0.0; L];
+        for (t, g) in squares.iter_mut().zip(chunk) {
+            *t = g * g;
+        }
+        batch.fill_linear(
+            self.stiffness,
+            self.nu,
+            self.stiffening,
+            &squares[..chunk.len()],
+        );
+        let ok = batch.lowest_eigenvalues(self.k, chunk.len(), values);
         for (lane, &gamma) in chunk.iter().enumerate() {
             if !ok[lane] {
                 return Err(ModelError::EigenSolverFailed(format!(

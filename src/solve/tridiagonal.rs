@@ -62,6 +62,13 @@ pub struct Batch<const L: usize = LANES> {
     lanes: [Tridiagonal; L],
 }
 
+impl<const L: usize> Default for Batch<L> {
+    /// An empty batch (`n = 0`), to be [`Batch::reshape`]d.
+    fn default() -> Self {
+        Self::new(0)
+    }
+}
+
 /// One lane's tridiagonal, the QL iteration's working copy (the original stays in the batch's
 /// `diagonal` and `off_diagonal` for the Sturm check).
 #[derive(Debug, Clone, Default)]
@@ -80,6 +87,16 @@ impl<const L: usize> Batch<L> {
             off_diagonal: vec![[0.0; L]; n],
             lanes: std::array::from_fn(|_| Tridiagonal::default()),
         }
+    }
+
+    /// Makes this a batch of `n × n` matrices, keeping its buffers (a solver thread reuses one
+    /// batch per width instead of allocating and zeroing one per request). The entries are left
+    /// unspecified: write the lower triangle before solving.
+    pub fn reshape(&mut self, n: usize) {
+        self.n = n;
+        self.a.resize(n * n, [0.0; L]);
+        self.diagonal.resize(n, [0.0; L]);
+        self.off_diagonal.resize(n, [0.0; L]);
     }
 
     /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
@@ -680,6 +697,29 @@ mod tests {
                     (v - (b + t)).abs() < 1e-12 * (1.0 + b.abs()),
                     "{v} vs {b} + {t}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn a_reshaped_batch_answers_as_a_new_one() {
+        // The solver reuses one batch per thread across sizes; stale entries from a larger or
+        // smaller earlier matrix must not leak into the answer.
+        let mut reused = Batch::<4>::new(0);
+        for (n, seed) in [(9, 0.7), (5, 1.9), (12, 0.3), (9, 2.2)] {
+            let (a0, a1) = (dense(n, seed), dense(n, seed + 0.5));
+            let ts = [0.0, 1.5, 40.0];
+            let mut fresh = Batch::<4>::new(n);
+            fresh.fill_linear(&a0, 2.0, &a1, &ts);
+            reused.reshape(n);
+            reused.fill_linear(&a0, 2.0, &a1, &ts);
+            let (mut want, mut got) = (vec![Vec::new(); 3], vec![Vec::new(); 3]);
+            let k = n / 2;
+            assert_eq!(fresh.lowest_eigenvalues(k, 3, &mut want)[..3], [true; 3]);
+            assert_eq!(reused.lowest_eigenvalues(k, 3, &mut got)[..3], [true; 3]);
+            for (g, w) in got.iter().zip(&want) {
+                let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(g), bits(w), "n = {n}");
             }
         }
     }
