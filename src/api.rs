@@ -137,7 +137,6 @@ pub fn app(state: AppState) -> Router {
             StatusCode::SERVICE_UNAVAILABLE,
             timeout,
         ))
-        .layer(middleware::from_fn(problem_for_bare_errors))
         .layer(middleware::from_fn(track_metrics))
         .layer(CatchPanicLayer::custom(panic_response))
         .layer(PropagateRequestIdLayer::x_request_id())
@@ -560,8 +559,7 @@ fn panic_response(_: Box<dyn std::any::Any + Send + 'static>) -> Response {
 
 /// Gives every error response that a layer produced bare (timeout, body limit) a problem+json
 /// body, so that clients see one error format.
-async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
-    let response = next.run(req).await;
+fn problem_for_bare_errors(response: Response) -> Response {
     let status = response.status();
     let is_problem = response
         .headers()
@@ -582,7 +580,8 @@ async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
 
 /// Request counts and latencies by route and status, and the access log: one line per
 /// request (`INFO`; `ERROR` for a 5xx) with method, route, status, latency and request id.
-/// One event and no span per request: a span per request cost about as much again.
+/// One event and no span per request: a span per request cost about as much again. Error
+/// responses that a layer produced bare get their problem+json body here first.
 async fn track_metrics(req: Request, next: Next) -> Response {
     let start = Instant::now();
     let matched = req.extensions().get::<MatchedPath>().cloned();
@@ -590,7 +589,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
     let path = matched.is_none().then(|| req.uri().path().to_string());
     let method = req.method().clone();
     let request_id = req.headers().get("x-request-id").cloned();
-    let mut response = next.run(req).await;
+    let mut response = problem_for_bare_errors(next.run(req).await);
     let status = response.status();
     if status == StatusCode::SERVICE_UNAVAILABLE
         && !response.headers().contains_key(header::RETRY_AFTER)

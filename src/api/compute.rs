@@ -27,6 +27,48 @@ pub fn discretization_json(d: &Discretization) -> serde_json::Value {
     }
 }
 
+/// A thread's handles of the per-method metrics, registered with the recorder once per thread
+/// and method instead of looked up on every request.
+struct MethodMetrics {
+    method: &'static str,
+    cache_hits: metrics::Counter,
+    cache_misses: metrics::Counter,
+    assembly_seconds: metrics::Histogram,
+    solve_seconds: metrics::Histogram,
+}
+
+thread_local! {
+    static METHOD_METRICS: std::cell::RefCell<Vec<MethodMetrics>> = const {
+        std::cell::RefCell::new(Vec::new())
+    };
+}
+
+/// Runs `f` on this thread's metric handles of `method` (one of the few method names).
+fn with_method_metrics(method: &'static str, f: impl FnOnce(&MethodMetrics)) {
+    METHOD_METRICS.with_borrow_mut(|kept| {
+        let i = match kept.iter().position(|m| m.method == method) {
+            Some(i) => i,
+            None => {
+                kept.push(MethodMetrics {
+                    method,
+                    cache_hits: metrics::counter!("spinmodes_cache_hits_total", "method" => method),
+                    cache_misses: metrics::counter!(
+                        "spinmodes_cache_misses_total", "method" => method
+                    ),
+                    assembly_seconds: metrics::histogram!(
+                        "spinmodes_assembly_seconds", "method" => method
+                    ),
+                    solve_seconds: metrics::histogram!(
+                        "spinmodes_solve_seconds", "method" => method
+                    ),
+                });
+                kept.len() - 1
+            }
+        };
+        f(&kept[i]);
+    });
+}
+
 /// Solves every method of the study at every speed.
 pub fn solve_study(study: &Study, cache: &ModelCache) -> Result<FrequencyResponse, ApiError> {
     let t = study.time_scale;
@@ -43,16 +85,13 @@ pub fn solve_study(study: &Study, cache: &ModelCache) -> Result<FrequencyRespons
         let (prepared, outcome) = cache
             .get_or_build(d, study.problem.tip_mass_ratio)
             .map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
-        match outcome {
-            crate::cache::CacheOutcome::Hit => {
-                metrics::counter!("spinmodes_cache_hits_total", "method" => method).increment(1)
-            }
+        with_method_metrics(method, |m| match outcome {
+            crate::cache::CacheOutcome::Hit => m.cache_hits.increment(1),
             crate::cache::CacheOutcome::Miss => {
-                metrics::counter!("spinmodes_cache_misses_total", "method" => method).increment(1);
-                metrics::histogram!("spinmodes_assembly_seconds", "method" => method)
-                    .record(prepared.build_seconds);
+                m.cache_misses.increment(1);
+                m.assembly_seconds.record(prepared.build_seconds);
             }
-        }
+        });
         let options = SolveOptions {
             num_frequencies: study.num_frequencies.min(d.dofs()),
             mode_shape_stations: study.mode_shape_stations,
@@ -67,8 +106,8 @@ pub fn solve_study(study: &Study, cache: &ModelCache) -> Result<FrequencyRespons
                 prepared.basis.as_ref(),
             )
             .map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
-        metrics::histogram!("spinmodes_solve_seconds", "method" => method)
-            .record(start.elapsed().as_secs_f64());
+        let seconds = start.elapsed().as_secs_f64();
+        with_method_metrics(method, |m| m.solve_seconds.record(seconds));
         let rows = solutions
             .into_iter()
             .map(|s| {
@@ -224,8 +263,8 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<Table, A
         row.axial_fractions = Some(modes.iter().map(|m| m.axial_fraction).collect());
         rows.push(row);
     }
-    metrics::histogram!("spinmodes_solve_seconds", "method" => d.method())
-        .record(start.elapsed().as_secs_f64());
+    let seconds = start.elapsed().as_secs_f64();
+    with_method_metrics(d.method(), |m| m.solve_seconds.record(seconds));
     Ok(Table {
         method: d.method(),
         discretization: discretization_json(d),

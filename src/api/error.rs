@@ -275,7 +275,13 @@ fn check_objects(value: &serde_json::Value) -> Result<(), ApiError> {
         "/spin_up",
         "/speed_range",
     ] {
-        require_object(value.pointer(pointer), pointer)?;
+        // `Value::pointer` would allocate two strings per token to unescape it; these
+        // pointers need no unescaping.
+        let mut at = Some(value);
+        for token in pointer.split('/').skip(1) {
+            at = at.and_then(|v| v.get(token));
+        }
+        require_object(at, pointer)?;
     }
     if let Some(serde_json::Value::Array(methods)) = value.get("methods") {
         for (i, m) in methods.iter().enumerate() {
