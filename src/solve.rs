@@ -79,6 +79,9 @@ pub struct ModalSystem {
     hub_stiffening: Mat<f64>,
     spin_stiffening: Mat<f64>,
     slope_gram: Mat<f64>,
+    /// The same four transformed matrices (`K̄'`, `C̄₀'`, `C̄₁'`, `Ḡ'`) row-major, for the dense
+    /// path's batches (read contiguously per request).
+    row_major: [Vec<f64>; 4],
 }
 
 impl ModalSystem {
@@ -112,12 +115,19 @@ impl ModalSystem {
             let z = congruence(&lower, x);
             Mat::from_fn(n, n, |i, j| 0.5 * (z[(i, j)] + z[(j, i)]))
         };
+        let stiffness = transform(&assembled.stiffness);
+        let hub_stiffening = transform(&assembled.hub_stiffening);
+        let spin_stiffening = transform(&assembled.spin_stiffening);
+        let slope_gram = transform(&assembled.slope_gram);
+        let row_major = [&stiffness, &hub_stiffening, &spin_stiffening, &slope_gram]
+            .map(|x| (0..n * n).map(|k| x[(k / n, k % n)]).collect());
         Ok(Self {
             tip_mass_ratio,
-            stiffness: transform(&assembled.stiffness),
-            hub_stiffening: transform(&assembled.hub_stiffening),
-            spin_stiffening: transform(&assembled.spin_stiffening),
-            slope_gram: transform(&assembled.slope_gram),
+            stiffness,
+            hub_stiffening,
+            spin_stiffening,
+            slope_gram,
+            row_major,
             lower,
         })
     }
@@ -134,7 +144,7 @@ impl ModalSystem {
 
     /// Approximate heap size in bytes (for the cache's weigher).
     pub fn size_bytes(&self) -> usize {
-        5 * self.dofs() * self.dofs() * std::mem::size_of::<f64>()
+        9 * self.dofs() * self.dofs() * std::mem::size_of::<f64>()
     }
 
     /// The transformed flapwise stiffness `L⁻¹ (ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ)) L⁻ᵀ`.
@@ -218,43 +228,128 @@ impl ModalSystem {
         speed_ratios: &[f64],
         k: usize,
     ) -> Result<Vec<SpeedSolution>, ModelError> {
-        let n = self.dofs();
-        DENSE_SCRATCH.with_borrow_mut(|scratch| {
-            // Per request, row-major lower triangles: K̄' and B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'.
-            let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
-            let (stiffness, stiffening) = (&mut scratch.stiffness, &mut scratch.stiffening);
-            stiffness.resize(n * n, 0.0);
-            stiffening.resize(n * n, 0.0);
-            for i in 0..n {
-                for j in 0..=i {
-                    stiffness[i * n + j] = self.stiffness[(i, j)];
-                    stiffening[i * n + j] = problem.hub_ratio * self.hub_stiffening[(i, j)]
-                        + self.spin_stiffening[(i, j)]
-                        + tip * self.slope_gram[(i, j)];
-                }
-            }
-            let family = LinearFamily {
+        let mut out = side_by_side(&[self], problem, speed_ratios, k)?;
+        Ok(out.swap_remove(0))
+    }
+
+    /// The dense path's per-request operator `B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'`, row-major.
+    fn family_operators(&self, problem: &Problem, stiffening: &mut Vec<f64>) {
+        let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
+        let [hub, spin, slope] = &self.row_major[1..] else {
+            unreachable!("four operators")
+        };
+        stiffening.clear();
+        stiffening.extend(
+            hub.iter()
+                .zip(spin)
+                .zip(slope)
+                .map(|((h, s), g)| problem.hub_ratio * h + s + tip * g),
+        );
+    }
+}
+
+/// The lowest `k` eigenvalues (no shapes) of one or two dense systems of the same size at the
+/// same speeds, side by side in [`tridiagonal::Batch`]es: each system's speeds fill one group
+/// of lanes. One system's speeds are independent chains of QL rotations; two systems give
+/// twice as many to run at once, in the time of about one.
+fn side_by_side(
+    systems: &[&ModalSystem],
+    problem: &Problem,
+    speed_ratios: &[f64],
+    k: usize,
+) -> Result<Vec<Vec<SpeedSolution>>, ModelError> {
+    let n = systems[0].dofs();
+    assert!(
+        (1..=2).contains(&systems.len()) && systems.iter().all(|s| s.dofs() == n),
+        "one or two systems of one size"
+    );
+    DENSE_SCRATCH.with_borrow_mut(|scratch| {
+        let DenseScratch {
+            stiffenings,
+            values,
+            batches,
+        } = scratch;
+        for (system, stiffening) in systems.iter().zip(stiffenings.iter_mut()) {
+            system.family_operators(problem, stiffening);
+        }
+        let families: Vec<LinearFamily<'_>> = systems
+            .iter()
+            .zip(stiffenings.iter())
+            .map(|(system, stiffening)| LinearFamily {
                 n,
                 k,
                 softening: problem.bending.softening(),
                 nu: problem.nu,
-                stiffness,
+                stiffness: &system.row_major[0],
                 stiffening,
-            };
-            let (batches, values) = (&mut scratch.batches, &mut scratch.values);
-            let mut out = Vec::with_capacity(speed_ratios.len());
-            for chunk in speed_ratios.chunks(tridiagonal::LANES) {
-                // A batch costs its width whatever the number of matrices in it: one speed
-                // alone (a Campbell refinement, a single-speed request) is solved one lane wide.
-                match chunk.len() {
-                    1 => family.solve(&mut batches.0, values, chunk, &mut out)?,
-                    2..=4 => family.solve(&mut batches.1, values, chunk, &mut out)?,
-                    _ => family.solve(&mut batches.2, values, chunk, &mut out)?,
-                }
+            })
+            .collect();
+        let mut out: Vec<Vec<SpeedSolution>> = systems
+            .iter()
+            .map(|_| Vec::with_capacity(speed_ratios.len()))
+            .collect();
+        for chunk in speed_ratios.chunks(tridiagonal::LANES) {
+            // A batch costs its width whatever the number of matrices in it: one speed alone
+            // (a Campbell refinement, a single-speed request) is solved one lane wide.
+            match chunk.len() * families.len() {
+                1 => solve_chunk(&families, &mut batches.0, values, chunk, &mut out)?,
+                2..=4 => solve_chunk(&families, &mut batches.1, values, chunk, &mut out)?,
+                5..=8 => solve_chunk(&families, &mut batches.2, values, chunk, &mut out)?,
+                _ => solve_chunk(&families, &mut batches.3, values, chunk, &mut out)?,
             }
-            Ok(out)
-        })
+        }
+        Ok(out)
+    })
+}
+
+/// The speeds of `chunk` for each family, family `f` in lanes `f W..(f + 1) W` of one batch
+/// of width `L = W × families`, appended to `out[f]`.
+fn solve_chunk<const L: usize>(
+    families: &[LinearFamily<'_>],
+    batch: &mut tridiagonal::Batch<L>,
+    values: &mut [Vec<f64>],
+    chunk: &[f64],
+    out: &mut [Vec<SpeedSolution>],
+) -> Result<(), ModelError> {
+    let group = L / families.len();
+    assert!(chunk.len() <= group, "a chunk fits its lanes");
+    batch.reshape(families[0].n);
+    let mut squares = [0.0; tridiagonal::LANES];
+    for (t, g) in squares.iter_mut().zip(chunk) {
+        *t = g * g;
     }
+    for (f, family) in families.iter().enumerate() {
+        batch.fill_linear_lanes(
+            f * group..(f + 1) * group,
+            family.stiffness,
+            family.nu,
+            family.stiffening,
+            &squares[..chunk.len()],
+        );
+    }
+    let used: [bool; L] = std::array::from_fn(|l| l % group < chunk.len());
+    let ok = batch.lowest_eigenvalues_where(families[0].k, used, values);
+    for (f, family) in families.iter().enumerate() {
+        for (j, &gamma) in chunk.iter().enumerate() {
+            let lane = f * group + j;
+            if !ok[lane] {
+                return Err(ModelError::EigenSolverFailed(format!(
+                    "the QL iteration did not converge at speed ratio {gamma}"
+                )));
+            }
+            out[f].push(SpeedSolution {
+                speed_ratio: gamma,
+                modes: values[lane]
+                    .iter()
+                    .map(|&lambda| Mode {
+                        eigenvalue: lambda - family.softening * gamma * gamma,
+                        shape: None,
+                    })
+                    .collect(),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// `L⁻¹ Xᵀ L⁻ᵀ = L⁻¹ (L⁻¹ X)ᵀ` for a lower-triangular `L` (two triangular solves): the
@@ -374,14 +469,15 @@ pub fn solve_cost(discretization: &crate::basis::Discretization) -> f64 {
 /// one [`tridiagonal::Batch`] per width the solver uses.
 #[derive(Default)]
 struct DenseScratch {
-    stiffness: Vec<f64>,
-    stiffening: Vec<f64>,
+    /// Per system solved side by side, its `B` of the request.
+    stiffenings: [Vec<f64>; 2],
     /// Per lane, the eigenvalues found.
-    values: [Vec<f64>; tridiagonal::LANES],
+    values: [Vec<f64>; 2 * tridiagonal::LANES],
     batches: (
         tridiagonal::Batch<1>,
         tridiagonal::Batch<4>,
         tridiagonal::Batch<{ tridiagonal::LANES }>,
+        tridiagonal::Batch<{ 2 * tridiagonal::LANES }>,
     ),
 }
 
@@ -398,49 +494,6 @@ struct LinearFamily<'a> {
     nu: f64,
     stiffness: &'a [f64],
     stiffening: &'a [f64],
-}
-
-impl LinearFamily<'_> {
-    /// The speeds of `chunk` (at most `L`) by one [`tridiagonal::Batch`] of width `L`, appended
-    /// to `out`.
-    fn solve<const L: usize>(
-        &self,
-        batch: &mut tridiagonal::Batch<L>,
-        values: &mut [Vec<f64>],
-        chunk: &[f64],
-        out: &mut Vec<SpeedSolution>,
-    ) -> Result<(), ModelError> {
-        batch.reshape(self.n);
-        let mut squares = [0.0; L];
-        for (t, g) in squares.iter_mut().zip(chunk) {
-            *t = g * g;
-        }
-        batch.fill_linear(
-            self.stiffness,
-            self.nu,
-            self.stiffening,
-            &squares[..chunk.len()],
-        );
-        let ok = batch.lowest_eigenvalues(self.k, chunk.len(), values);
-        for (lane, &gamma) in chunk.iter().enumerate() {
-            if !ok[lane] {
-                return Err(ModelError::EigenSolverFailed(format!(
-                    "the QL iteration did not converge at speed ratio {gamma}"
-                )));
-            }
-            out.push(SpeedSolution {
-                speed_ratio: gamma,
-                modes: values[lane]
-                    .iter()
-                    .map(|&lambda| Mode {
-                        eigenvalue: lambda - self.softening * gamma * gamma,
-                        shape: None,
-                    })
-                    .collect(),
-            });
-        }
-        Ok(())
-    }
 }
 
 /// The solver a discretisation is prepared for: the dense reduced path for small or full
@@ -518,6 +571,64 @@ impl Solver {
             Self::Banded(s) => s.solve(problem, speed_ratios, options, basis),
         }
     }
+}
+
+/// One system of [`solve_all`]: the prepared solver, its basis and what to compute.
+pub type Job<'a> = (&'a Solver, &'a dyn Basis, SolveOptions);
+
+/// [`Solver::solve`] for each of `jobs`, all for the same problem and speed ratios. The
+/// answers are exactly those of one `solve` per job (every matrix gets the same arithmetic in
+/// any batch); dense systems of equal size asked for the same number of eigenvalues and no
+/// shapes are solved two at a time, side by side in SIMD lanes.
+pub fn solve_all(
+    jobs: &[Job<'_>],
+    problem: &Problem,
+    speed_ratios: &[f64],
+) -> Vec<Result<Vec<SpeedSolution>, ModelError>> {
+    let pairable = |i: usize| match jobs[i] {
+        (Solver::Dense(system), _, options) if options.mode_shape_stations == 0 => check_request(
+            problem,
+            system.tip_mass_ratio,
+            system.dofs(),
+            options.num_frequencies,
+            speed_ratios,
+        )
+        .ok()
+        .map(|()| (system, system.dofs(), options.num_frequencies)),
+        _ => None,
+    };
+    let mut out: Vec<Option<Result<Vec<SpeedSolution>, ModelError>>> =
+        jobs.iter().map(|_| None).collect();
+    for i in 0..jobs.len() {
+        if out[i].is_some() {
+            continue;
+        }
+        let partner = pairable(i).and_then(|(a, n, k)| {
+            (i + 1..jobs.len())
+                .filter(|&j| out[j].is_none())
+                .find_map(|j| match pairable(j) {
+                    Some((b, m, q)) if (m, q) == (n, k) => Some((j, a, b, k)),
+                    _ => None,
+                })
+        });
+        match partner {
+            Some((j, a, b, k)) => match side_by_side(&[a, b], problem, speed_ratios, k) {
+                Ok(mut both) => {
+                    out[j] = Some(Ok(both.pop().unwrap_or_default()));
+                    out[i] = Some(Ok(both.pop().unwrap_or_default()));
+                }
+                Err(err) => {
+                    out[j] = Some(Err(err.clone()));
+                    out[i] = Some(Err(err));
+                }
+            },
+            None => {
+                let (solver, basis, options) = jobs[i];
+                out[i] = Some(solver.solve(problem, speed_ratios, options, basis));
+            }
+        }
+    }
+    out.into_iter().flatten().collect()
 }
 
 /// Assembles, reduces and solves in one call: the lowest `k` modes of a discretisation at each

@@ -434,3 +434,52 @@ fn an_unstable_eigenvalue_is_reported_not_hidden() {
     let basis = fem(2).build().unwrap();
     assert_eq!(basis.dofs(), 4);
 }
+
+#[test]
+fn systems_solved_side_by_side_answer_exactly_as_alone() {
+    // FEM 10 and PIM 11 both have 20 DOFs and are paired; FEM 12 (24 DOFs) and AMM 4 are
+    // not; a request for mode shapes is never paired. Every answer must be bit for bit what
+    // the system's own solve gives, whatever the pairing and the speed count.
+    let discretizations = [
+        fem(10),
+        pim(11),
+        amm(4),
+        fem(12),
+        Discretization::Fem { elements: 10 },
+    ];
+    let bases: Vec<_> = discretizations.iter().map(|d| d.build().unwrap()).collect();
+    let problem = spinmodes::Problem::new(1.7, 0.3, 0.2, Bending::Chordwise).unwrap();
+    let solvers: Vec<_> = bases
+        .iter()
+        .map(|b| spinmodes::Solver::prepare(b.as_ref(), problem.tip_mass_ratio).unwrap())
+        .collect();
+    for count in [1, 2, 3, 5, 8, 9, 17] {
+        let speeds: Vec<f64> = (0..count).map(|i| 0.37 + 1.3 * i as f64).collect();
+        let options = |i: usize| SolveOptions {
+            num_frequencies: [5, 5, 3, 5, 5][i],
+            mode_shape_stations: if i == 4 { 3 } else { 0 },
+        };
+        let jobs: Vec<spinmodes::solve::Job<'_>> = (0..solvers.len())
+            .map(|i| (&solvers[i], bases[i].as_ref(), options(i)))
+            .collect();
+        let together = spinmodes::solve::solve_all(&jobs, &problem, &speeds);
+        assert_eq!(together.len(), jobs.len());
+        for (i, result) in together.into_iter().enumerate() {
+            let alone = solvers[i]
+                .solve(&problem, &speeds, options(i), bases[i].as_ref())
+                .unwrap();
+            let result = result.unwrap();
+            assert_eq!(result.len(), count);
+            for (a, b) in result.iter().zip(&alone) {
+                assert_eq!(a.speed_ratio, b.speed_ratio);
+                let bits = |s: &spinmodes::SpeedSolution| {
+                    s.modes
+                        .iter()
+                        .map(|m| m.eigenvalue.to_bits())
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(bits(a), bits(b), "system {i}, {count} speeds");
+            }
+        }
+    }
+}

@@ -80,34 +80,42 @@ pub fn solve_study(study: &Study, cache: &ModelCache) -> Result<FrequencyRespons
         }
     }
     let bending_methods: &[Discretization] = if coupled { &[] } else { &study.methods };
+    let mut prepared = Vec::with_capacity(bending_methods.len());
     for (i, d) in bending_methods.iter().enumerate() {
         let method = d.method();
-        let (prepared, outcome) = cache
+        let (system, outcome) = cache
             .get_or_build(d, study.problem.tip_mass_ratio)
             .map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
         with_method_metrics(method, |m| match outcome {
             crate::cache::CacheOutcome::Hit => m.cache_hits.increment(1),
             crate::cache::CacheOutcome::Miss => {
                 m.cache_misses.increment(1);
-                m.assembly_seconds.record(prepared.build_seconds);
+                m.assembly_seconds.record(system.build_seconds);
             }
         });
         let options = SolveOptions {
             num_frequencies: study.num_frequencies.min(d.dofs()),
             mode_shape_stations: study.mode_shape_stations,
         };
-        let start = Instant::now();
-        let solutions = prepared
-            .system
-            .solve(
-                &study.problem,
-                &study.speed_ratios,
-                options,
-                prepared.basis.as_ref(),
-            )
-            .map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
-        let seconds = start.elapsed().as_secs_f64();
+        prepared.push((system, outcome, options));
+    }
+    let jobs: Vec<crate::solve::Job<'_>> = prepared
+        .iter()
+        .map(|(p, _, options)| (&p.system, p.basis.as_ref(), *options))
+        .collect();
+    let start = Instant::now();
+    let solved = crate::solve::solve_all(&jobs, &study.problem, &study.speed_ratios);
+    // Methods solved side by side share the time.
+    let seconds = start.elapsed().as_secs_f64() / jobs.len().max(1) as f64;
+    for (i, ((d, (_, outcome, options)), solutions)) in bending_methods
+        .iter()
+        .zip(&prepared)
+        .zip(solved)
+        .enumerate()
+    {
+        let method = d.method();
         with_method_metrics(method, |m| m.solve_seconds.record(seconds));
+        let solutions = solutions.map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
         let rows = solutions
             .into_iter()
             .map(|s| {

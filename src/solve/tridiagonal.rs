@@ -6,14 +6,16 @@
 //! dense path serves (a few to a few hundred DOFs) and for what the service asks of it: the
 //! lowest few eigenvalues of the same operator family `A(γ) = ν K̄' + γ² B` at several speeds.
 //! A [`Batch`] holds `L` matrices entry by entry (`[f64; L]` per entry; the solver uses widths
-//! 1, 4 and [`LANES`]), so that the Householder reduction, the finiteness probe and the Sturm
-//! check run on all of them at once, one SIMD lane per matrix (AVX-512 or AVX2 where the
-//! processor has it, chosen at run time by `pulp`; the same IEEE operations either way, no
-//! fused multiply-add, so the answers do not depend on the processor). The QL iterations are
-//! scalar (each matrix deflates at its own pace) and run interleaved in lock step: a rotation
-//! is a latency-bound chain of a square root and a division, and independent chains share the
-//! time of one. Each matrix gets exactly the arithmetic it would get alone, so the answer
-//! for a speed does not depend on its lane, the batch's width or the other speeds of the batch.
+//! 1, 4, [`LANES`] and twice that for two systems side by side), so that everything runs on all
+//! of them at once, one SIMD lane per matrix (AVX-512 or AVX2 where the processor has it,
+//! chosen at run time by `pulp`; the same IEEE operations either way, no fused multiply-add, so
+//! the answers do not depend on the processor): the Householder reduction, the finiteness
+//! probe, the Sturm check and the QL iteration. The QL sweeps of the lanes run in lock step,
+//! one vector rotation per row, each lane masked to the rows of its own unreduced block; a
+//! rotation is a latency-bound chain (a square root, a division), so the lanes, and two
+//! vectors side by side, share the time of one. Each matrix gets exactly the operations it
+//! would get alone, in the same order, so the answer for a speed does not depend on its lane,
+//! the batch's width or the other matrices of the batch.
 //!
 //! Backward stable like any Householder/QL solver: the absolute error of each eigenvalue is a
 //! small multiple of `ε‖A‖`.
@@ -26,7 +28,22 @@ pub type Lanes<const L: usize = LANES> = [f64; L];
 
 #[inline(always)]
 fn lanes<const L: usize>(f: impl Fn(usize) -> f64) -> Lanes<L> {
-    std::array::from_fn(f)
+    // A plain loop over the lanes, which the compiler vectorises (`std::array::from_fn`'s
+    // machinery it does not).
+    let mut out = [0.0; L];
+    for (k, x) in out.iter_mut().enumerate() {
+        *x = f(k);
+    }
+    out
+}
+
+#[inline(always)]
+fn lanes_where<const L: usize>(f: impl Fn(usize) -> bool) -> [bool; L] {
+    let mut out = [false; L];
+    for (k, x) in out.iter_mut().enumerate() {
+        *x = f(k);
+    }
+    out
 }
 
 #[inline(always)]
@@ -59,7 +76,10 @@ pub struct Batch<const L: usize = LANES> {
     a: Vec<Lanes<L>>,
     diagonal: Vec<Lanes<L>>,
     off_diagonal: Vec<Lanes<L>>,
-    lanes: [Tridiagonal; L],
+    /// The QL iteration's working copy of the tridiagonals (the originals stay in `diagonal`
+    /// and `off_diagonal` for the Sturm check): `d`, and `e[i]` the element `(i + 1, i)`.
+    d: Vec<Lanes<L>>,
+    e: Vec<Lanes<L>>,
 }
 
 impl<const L: usize> Default for Batch<L> {
@@ -67,14 +87,6 @@ impl<const L: usize> Default for Batch<L> {
     fn default() -> Self {
         Self::new(0)
     }
-}
-
-/// One lane's tridiagonal, the QL iteration's working copy (the original stays in the batch's
-/// `diagonal` and `off_diagonal` for the Sturm check).
-#[derive(Debug, Clone, Default)]
-struct Tridiagonal {
-    d: Vec<f64>,
-    e: Vec<f64>,
 }
 
 impl<const L: usize> Batch<L> {
@@ -85,7 +97,8 @@ impl<const L: usize> Batch<L> {
             a: vec![[0.0; L]; n * n],
             diagonal: vec![[0.0; L]; n],
             off_diagonal: vec![[0.0; L]; n],
-            lanes: std::array::from_fn(|_| Tridiagonal::default()),
+            d: vec![[0.0; L]; n],
+            e: vec![[0.0; L]; n],
         }
     }
 
@@ -97,6 +110,8 @@ impl<const L: usize> Batch<L> {
         self.a.resize(n * n, [0.0; L]);
         self.diagonal.resize(n, [0.0; L]);
         self.off_diagonal.resize(n, [0.0; L]);
+        self.d.resize(n, [0.0; L]);
+        self.e.resize(n, [0.0; L]);
     }
 
     /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
@@ -109,29 +124,46 @@ impl<const L: usize> Batch<L> {
     /// `L`; lanes beyond them repeat the last), with `A₀`, `A₁` row-major `n × n` (lower
     /// triangle read): the dense path's `A(γ) = ν K̄' + γ² B` with `t = γ²`.
     pub fn fill_linear(&mut self, a0: &[f64], nu: f64, a1: &[f64], parameters: &[f64]) {
+        self.fill_linear_lanes(0..L, a0, nu, a1, parameters);
+    }
+
+    /// [`Batch::fill_linear`] for the lanes of `lanes` only (the others keep their entries):
+    /// several operator families side by side in one batch.
+    pub fn fill_linear_lanes(
+        &mut self,
+        lanes: std::ops::Range<usize>,
+        a0: &[f64],
+        nu: f64,
+        a1: &[f64],
+        parameters: &[f64],
+    ) {
         let n = self.n;
         assert!(
             a0.len() == n * n && a1.len() == n * n,
             "matrices must be n × n"
         );
+        assert!(lanes.end <= L, "lanes {lanes:?} outside the batch's {L}");
         assert!(
-            (1..=L).contains(&parameters.len()),
-            "1 to {L} parameters per batch"
+            (1..=lanes.len()).contains(&parameters.len()),
+            "1 to {} parameters for lanes {lanes:?}",
+            lanes.len()
         );
         let last = parameters[parameters.len() - 1];
-        let t: Lanes<L> = lanes(|l| parameters.get(l).copied().unwrap_or(last));
-        let a = &mut self.a;
-        pulp::Arch::new().dispatch(
-            #[inline(always)]
-            || {
-                for i in 0..n {
-                    for j in 0..=i {
-                        let (x0, x1) = (nu * a0[i * n + j], a1[i * n + j]);
-                        a[i * n + j] = lanes(|l| x0 + t[l] * x1);
-                    }
+        let mut t = [0.0; L];
+        for (j, t) in t[lanes.clone()].iter_mut().enumerate() {
+            *t = parameters.get(j).copied().unwrap_or(last);
+        }
+        let t = &t[lanes.clone()];
+        for i in 0..n {
+            let rows = self.a[i * n..=i * n + i].iter_mut();
+            for ((entry, &x0), &x1) in rows.zip(&a0[i * n..=i * n + i]).zip(&a1[i * n..=i * n + i])
+            {
+                let x0 = nu * x0;
+                for (x, &t) in entry[lanes.clone()].iter_mut().zip(t) {
+                    *x = x0 + t * x1;
                 }
-            },
-        );
+            }
+        }
     }
 
     /// The lowest `k` eigenvalues (ascending) of the first `count` matrices into
@@ -150,9 +182,22 @@ impl<const L: usize> Batch<L> {
         count: usize,
         values: &mut [Vec<f64>],
     ) -> [bool; L] {
+        assert!(count <= L && values.len() >= count, "one output per matrix");
+        self.lowest_eigenvalues_where(k, lanes_where(|l| l < count), values)
+    }
+
+    /// [`Batch::lowest_eigenvalues`] of the matrices of the lanes where `used` is set, into
+    /// `values[lane]` (`values` has one entry per lane at least up to the last used).
+    pub fn lowest_eigenvalues_where(
+        &mut self,
+        k: usize,
+        used: [bool; L],
+        values: &mut [Vec<f64>],
+    ) -> [bool; L] {
         let n = self.n;
         assert!(k <= n, "k must not exceed n");
-        assert!(count <= L && values.len() >= count, "one output per matrix");
+        let count = used.iter().rposition(|&u| u).map_or(0, |l| l + 1);
+        assert!(values.len() >= count, "one output per matrix");
         // x · 0 is NaN exactly when x is not finite.
         let mut probe = [0.0; L];
         for i in 0..n {
@@ -160,7 +205,7 @@ impl<const L: usize> Batch<L> {
                 probe = add(probe, mul(*x, [0.0; L]));
             }
         }
-        let mut ok: [bool; L] = std::array::from_fn(|l| l < count && probe[l] == 0.0);
+        let mut ok: [bool; L] = lanes_where(|l| used[l] && probe[l] == 0.0);
         if n == 0 {
             values.iter_mut().take(count).for_each(Vec::clear);
             return ok;
@@ -172,49 +217,43 @@ impl<const L: usize> Batch<L> {
             d: &mut self.diagonal,
             e: &mut self.off_diagonal,
         });
-        for lane in 0..count {
-            let t = &mut self.lanes[lane];
-            t.d.clear();
-            t.d.extend(self.diagonal.iter().map(|x| x[lane]));
-            // The QL iteration's convention: e[i] = (i + 1, i).
-            t.e.clear();
-            t.e.extend(self.off_diagonal.iter().skip(1).map(|x| x[lane]));
-            t.e.push(0.0);
-        }
-        let mut chains: Vec<Chain<'_>> = self
-            .lanes
-            .iter_mut()
-            .take(count)
-            .zip(ok)
-            .filter_map(|(t, ok)| ok.then(|| Chain::new(&mut t.d, &mut t.e, 0, k)))
-            .collect();
-        implicit_ql_interleaved(&mut chains);
-        let mut converged = chains.iter().map(|c| c.state == ChainState::Converged);
-        for flag in ok.iter_mut().take(count) {
-            *flag = *flag && converged.next().unwrap_or(false);
-        }
-        drop(chains);
+        // The QL iteration's convention: e[i] = (i + 1, i).
+        self.d.copy_from_slice(&self.diagonal);
+        self.e[..n - 1].copy_from_slice(&self.off_diagonal[1..]);
+        self.e[n - 1] = [0.0; L];
+        let (d, e) = (&mut self.d, &mut self.e);
+        let converged = widest_fitting(
+            L,
+            Ql {
+                d,
+                e,
+                from: 0,
+                to: k,
+                run: ok,
+            },
+        );
+        ok = lanes_where(|l| ok[l] && converged[l]);
         // Confirm that the first k found are the lowest k: a Sturm count of each original
         // tridiagonal just above the largest of them (plus a margin of the solver's error)
         // must be exactly k; otherwise run the iteration to the end.
         let margin = 64.0 * n as f64 * f64::EPSILON;
-        let bound: Lanes<L> = lanes(|l| {
-            if !ok[l] {
-                return 0.0;
+        let mut largest = [f64::NEG_INFINITY; L];
+        for x in &self.d[..k] {
+            largest = lanes(|l| largest[l].max(x[l]));
+        }
+        let mut norm = [0.0f64; L];
+        for i in 0..n {
+            let e = &self.off_diagonal;
+            let next = e.get(i + 1).copied().unwrap_or([0.0; L]);
+            norm =
+                lanes(|l| norm[l].max(self.diagonal[i][l].abs() + e[i][l].abs() + next[l].abs()));
+        }
+        let bound = lanes(|l| {
+            if ok[l] {
+                largest[l] + margin * norm[l]
+            } else {
+                0.0
             }
-            let largest = self.lanes[l].d[..k]
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max);
-            let norm = (0..n)
-                .map(|i| {
-                    let e = &self.off_diagonal;
-                    self.diagonal[i][l].abs()
-                        + e[i][l].abs()
-                        + e.get(i + 1).map_or(0.0, |x| x[l].abs())
-                })
-                .fold(0.0, f64::max);
-            largest + margin * norm
         });
         let counts = if k < n {
             let (d, e) = (&self.diagonal, &self.off_diagonal);
@@ -225,24 +264,35 @@ impl<const L: usize> Batch<L> {
         } else {
             [k as f64; L]
         };
+        let rest = lanes_where(|l| ok[l] && counts[l] != k as f64);
+        if rest.contains(&true) {
+            let (d, e) = (&mut self.d, &mut self.e);
+            let converged = widest_fitting(
+                L,
+                Ql {
+                    d,
+                    e,
+                    from: k,
+                    to: n,
+                    run: rest,
+                },
+            );
+            ok = lanes_where(|l| ok[l] && (!rest[l] || converged[l]));
+        }
         for lane in 0..count {
-            values[lane].clear();
+            let out = &mut values[lane];
+            out.clear();
             if !ok[lane] {
                 continue;
             }
-            let t = &mut self.lanes[lane];
-            if counts[lane] != k as f64 {
-                let mut rest = [Chain::new(&mut t.d, &mut t.e, k, n)];
-                implicit_ql_interleaved(&mut rest);
-                if rest[0].state != ChainState::Converged {
-                    ok[lane] = false;
-                    continue;
-                }
-                t.d.sort_by(f64::total_cmp);
+            out.extend(self.d.iter().map(|x| x[lane]));
+            if rest[lane] {
+                out.sort_by(f64::total_cmp);
+                out.truncate(k);
             } else {
-                t.d[..k].sort_by(f64::total_cmp);
+                out.truncate(k);
+                out.sort_by(f64::total_cmp);
             }
-            values[lane].extend_from_slice(&t.d[..k]);
         }
         ok
     }
@@ -384,190 +434,315 @@ fn householder_tridiagonal<const L: usize>(
 /// Most QL sweeps per eigenvalue before giving up (not reached for finite input).
 const MAX_SWEEPS: usize = 60;
 
-/// One QL sweep in progress: the block `l..=m`, the bulge position `i` and the rotation state.
-struct Sweep {
-    l: usize,
-    m: usize,
+/// Where a rotation of row `i` found `r = 0` (an underflow: the matrix splits) in the active
+/// lanes of `lanes` (an active lane's `r` is now its `e[i + 1]`): recovers as the textbook
+/// iteration does and ends the lane's sweep, so that its next sweep starts over. Rare, so out
+/// of the way of the rotation loop.
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn split_lanes<const L: usize>(
+    d: &mut [Lanes<L>],
+    e: &mut [Lanes<L>],
     i: usize,
-    g: f64,
-    s: f64,
-    c: f64,
-    p: f64,
-    deflated: bool,
-}
-
-/// Where the next sweep of the QL iteration starts: advances `l` past converged positions
-/// (up to `to`) and sets up the Wilkinson shift; `None` when positions `..to` are done.
-fn next_sweep(d: &[f64], e: &[f64], l: &mut usize, to: usize) -> Option<Sweep> {
-    let n = d.len();
-    while *l < to {
-        let mut m = *l;
-        while m + 1 < n {
-            let dd = d[m].abs() + d[m + 1].abs();
-            if e[m].abs() <= f64::EPSILON * dd {
-                break;
-            }
-            m += 1;
+    lanes: std::ops::Range<usize>,
+    start: &Lanes<L>,
+    end: &mut Lanes<L>,
+    p: &Lanes<L>,
+    block_end: &[usize; L],
+) {
+    for k in lanes {
+        let inside = start[k] <= i as f64 && (i as f64) < end[k];
+        if inside && e[i + 1][k] == 0.0 {
+            d[i + 1][k] -= p[k];
+            e[block_end[k]][k] = 0.0;
+            end[k] = 0.0;
         }
-        if m == *l {
-            *l += 1;
-            continue;
-        }
-        let l = *l;
-        let g = (d[l + 1] - d[l]) / (2.0 * e[l]);
-        let r = if g.abs() > 1e100 {
-            g.abs()
-        } else {
-            (g * g + 1.0).sqrt()
-        };
-        let g = d[m] - d[l] + e[l] / (g + r.copysign(g));
-        return Some(Sweep {
-            l,
-            m,
-            i: m,
-            g,
-            s: 1.0,
-            c: 1.0,
-            p: 0.0,
-            deflated: false,
-        });
-    }
-    None
-}
-
-/// One rotation of a sweep (the bulge moves up by one row).
-#[inline(always)]
-fn sweep_step(d: &mut [f64], e: &mut [f64], w: &mut Sweep) {
-    w.i -= 1;
-    let i = w.i;
-    let f = w.s * e[i];
-    let b = w.c * e[i];
-    // Plain root, not `hypot` (which costs several times more): the reduced operators'
-    // entries are far below the overflow threshold (checked finite).
-    let mut r = (f * f + w.g * w.g).sqrt();
-    e[i + 1] = r;
-    if r == 0.0 {
-        // Underflow: the matrix splits; recover, and the next sweep starts again.
-        d[i + 1] -= w.p;
-        e[w.m] = 0.0;
-        w.deflated = true;
-        w.i = w.l;
-        return;
-    }
-    // One division per step (the divider is the bottleneck of interleaved chains).
-    let inverse = 1.0 / r;
-    w.s = f * inverse;
-    w.c = w.g * inverse;
-    let g = d[i + 1] - w.p;
-    r = (d[i] - g) * w.s + 2.0 * w.c * b;
-    w.p = w.s * r;
-    d[i + 1] = g + w.p;
-    w.g = w.c * r - b;
-}
-
-/// Closes a sweep.
-fn sweep_end(d: &mut [f64], e: &mut [f64], w: &Sweep) {
-    if !w.deflated {
-        d[w.l] -= w.p;
-        e[w.l] = w.g;
-        e[w.m] = 0.0;
     }
 }
 
-/// One tridiagonal's implicit QL iteration with Wilkinson shifts (`e[i]` the element
-/// `(i + 1, i)`), deflating positions `from..to` in turn: their eigenvalues land in
-/// `d[from..to]`, unordered.
-struct Chain<'a> {
-    d: &'a mut [f64],
-    e: &'a mut [f64],
-    l: usize,
+/// [`implicit_ql`] as a `pulp` operation, run by [`widest_fitting`].
+struct Ql<'a, const L: usize> {
+    d: &'a mut [Lanes<L>],
+    e: &'a mut [Lanes<L>],
+    from: usize,
     to: usize,
-    sweep: Option<Sweep>,
-    /// The position being deflated and the sweeps spent on it.
-    position: usize,
-    sweeps: usize,
-    state: ChainState,
+    run: [bool; L],
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum ChainState {
-    Running,
-    Converged,
-    Failed,
-}
+impl<const L: usize> pulp::WithSimd for Ql<'_, L> {
+    type Output = [bool; L];
 
-impl<'a> Chain<'a> {
-    fn new(d: &'a mut [f64], e: &'a mut [f64], from: usize, to: usize) -> Self {
-        Self {
-            d,
-            e,
-            l: from,
-            to,
-            sweep: None,
-            position: usize::MAX,
-            sweeps: 0,
-            state: ChainState::Running,
-        }
-    }
-
-    /// Advances by one rotation, or closes the sweep and opens the next.
     #[inline(always)]
-    fn step(&mut self) {
-        if let Some(w) = &mut self.sweep {
-            if w.i > w.l {
-                sweep_step(self.d, self.e, w);
-                return;
-            }
-            sweep_end(self.d, self.e, w);
-            self.sweep = None;
-        }
-        match next_sweep(self.d, self.e, &mut self.l, self.to) {
-            None => self.state = ChainState::Converged,
-            Some(w) => {
-                if w.l != self.position {
-                    self.position = w.l;
-                    self.sweeps = 0;
-                }
-                self.sweeps += 1;
-                if self.sweeps > MAX_SWEEPS {
-                    self.state = ChainState::Failed;
-                } else {
-                    self.sweep = Some(w);
-                }
-            }
-        }
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> [bool; L] {
+        implicit_ql(simd, self.d, self.e, self.from, self.to, self.run)
     }
 }
 
-/// Runs the chains to the end, their rotations in lock step while all are inside a sweep
-/// (each chain's arithmetic exactly as alone); each ends [`ChainState::Converged`] or
-/// [`ChainState::Failed`].
-fn implicit_ql_interleaved(chains: &mut [Chain<'_>]) {
+/// Runs `op` with the widest SIMD vectors whose lane count divides `lanes` (AVX-512 for 8,
+/// AVX2 for 4, where the processor has them; scalar otherwise). The operations are the same
+/// IEEE ones on every path, so the answers are too.
+fn widest_fitting<Op: pulp::WithSimd>(lanes: usize, op: Op) -> Op::Output {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if lanes % 8 == 0
+            && let Some(simd) = pulp::x86::V4::try_new()
+        {
+            return pulp::Simd::vectorize(simd, op);
+        }
+        if lanes % 4 == 0
+            && let Some(simd) = pulp::x86::V3::try_new()
+        {
+            return pulp::Simd::vectorize(simd, op);
+        }
+    }
+    op.with_simd(pulp::Scalar::new())
+}
+
+/// Vector `c` of the entry `x` (lanes `c W..(c + 1) W` for `W` lanes per vector).
+#[inline(always)]
+fn vector<S: pulp::Simd, const L: usize>(x: &Lanes<L>, c: usize) -> S::f64s {
+    S::as_simd_f64s(x).0[c]
+}
+
+/// Sets vector `c` of the entry `x` to `v`.
+#[inline(always)]
+fn set_vector<S: pulp::Simd, const L: usize>(x: &mut Lanes<L>, c: usize, v: S::f64s) {
+    S::as_mut_simd_f64s(x).0[c] = v;
+}
+
+/// Per lane where `searching` is set, the end `m` of the unreduced block that starts at `l`:
+/// the first `m ≥ l` whose `e[m]` is negligible against its neighbours on the diagonal, or
+/// `n - 1`. All lanes at once, row by row.
+#[inline(always)]
+fn block_ends<S: pulp::Simd, const L: usize>(
+    simd: S,
+    d: &[Lanes<L>],
+    e: &[Lanes<L>],
+    l: &[usize; L],
+    searching: [bool; L],
+) -> [usize; L] {
+    let n = d.len();
+    let from = (0..L)
+        .filter(|&k| searching[k])
+        .map(|k| l[k])
+        .min()
+        .unwrap_or(n);
+    let mut ends = [(n - 1) as f64; L];
+    // 1 where the lane's end is found (or not wanted), 0 where still looking.
+    let mut found = lanes(|k| if searching[k] { 0.0 } else { 1.0 });
+    let starts = lanes(|k| l[k] as f64);
+    let (epsilon, one, half) = (
+        simd.splat_f64s(f64::EPSILON),
+        simd.splat_f64s(1.0),
+        simd.splat_f64s(0.5),
+    );
+    for m in from..n.saturating_sub(1) {
+        let row = simd.splat_f64s(m as f64);
+        for v in 0..L / S::F64_LANES {
+            let get = |x: &Lanes<L>| vector::<S, L>(x, v);
+            let dd = simd.add_f64s(simd.abs_f64s(get(&d[m])), simd.abs_f64s(get(&d[m + 1])));
+            let negligible =
+                simd.less_than_or_equal_f64s(simd.abs_f64s(get(&e[m])), simd.mul_f64s(epsilon, dd));
+            let looking = simd.and_m64s(
+                simd.less_than_f64s(get(&found), half),
+                simd.less_than_or_equal_f64s(get(&starts), row),
+            );
+            let hit = simd.and_m64s(negligible, looking);
+            let (new_ends, new_found) = (
+                simd.select_f64s(hit, row, get(&ends)),
+                simd.select_f64s(hit, one, get(&found)),
+            );
+            set_vector::<S, L>(&mut ends, v, new_ends);
+            set_vector::<S, L>(&mut found, v, new_found);
+        }
+    }
+    std::array::from_fn(|k| ends[k] as usize)
+}
+
+/// Per lane with a sweep (`end > 0`), the Wilkinson-shifted start `g` of the QL sweep over
+/// the block `l..=m`: `d[m] - d[l] + e[l] / (g₀ + sign(g₀) √(g₀² + 1))`, `g₀ = (d[l+1] - d[l]) /
+/// 2e[l]` (`|g₀|` for the root beyond 1e100). All lanes at once.
+#[inline(always)]
+fn wilkinson_shifts<S: pulp::Simd, const L: usize>(
+    simd: S,
+    d: &[Lanes<L>],
+    e: &[Lanes<L>],
+    l: &[usize; L],
+    m: &[usize; L],
+    end: &Lanes<L>,
+) -> Lanes<L> {
+    let (mut dl, mut dl1, mut el, mut dm) = ([0.0; L], [0.0; L], [1.0; L], [0.0; L]);
+    for k in (0..L).filter(|&k| end[k] > 0.0) {
+        (dl[k], dl1[k], el[k], dm[k]) = (d[l[k]][k], d[l[k] + 1][k], e[l[k]][k], d[m[k]][k]);
+    }
+    let (one, two, huge) = (
+        simd.splat_f64s(1.0),
+        simd.splat_f64s(2.0),
+        simd.splat_f64s(1e100),
+    );
+    let sign = simd.splat_u64s(1 << 63);
+    let mut shifts = [0.0; L];
+    for v in 0..L / S::F64_LANES {
+        let get = |x: &Lanes<L>| vector::<S, L>(x, v);
+        let g = simd.div_f64s(
+            simd.sub_f64s(get(&dl1), get(&dl)),
+            simd.mul_f64s(two, get(&el)),
+        );
+        let magnitude = simd.abs_f64s(g);
+        let r = simd.select_f64s(
+            simd.greater_than_f64s(magnitude, huge),
+            magnitude,
+            simd.sqrt_f64s(simd.add_f64s(simd.mul_f64s(g, g), one)),
+        );
+        // r ≥ 0, so copysign(r, g) is r with g's sign bit.
+        let signed = simd.transmute_f64s_u64s(simd.or_u64s(
+            simd.transmute_u64s_f64s(r),
+            simd.and_u64s(simd.transmute_u64s_f64s(g), sign),
+        ));
+        let shift = simd.add_f64s(
+            simd.sub_f64s(get(&dm), get(&dl)),
+            simd.div_f64s(get(&el), simd.add_f64s(g, signed)),
+        );
+        set_vector::<S, L>(&mut shifts, v, shift);
+    }
+    shifts
+}
+
+/// The implicit QL iteration with Wilkinson shifts of the lanes' tridiagonals (`d`, `e[i]` the
+/// element `(i + 1, i)`, `e[n - 1] = 0`), deflating positions `from..to` in turn of the lanes
+/// where `run` is set: their eigenvalues land in `d[from..to]`, unordered. Returns per lane
+/// whether it converged (`false` where not run, or after [`MAX_SWEEPS`] sweeps on one position).
+///
+/// The lanes sweep in lock step, one SIMD rotation for all of them per row: every lane opens a
+/// sweep over its own unreduced block, the rows run from the highest block end down to the
+/// lowest start, and a lane takes part (by mask) only in the rows of its block. A rotation is
+/// a latency-bound chain (a square root, a division, a few products); lanes side by side share
+/// its time. Each lane gets exactly the operations it would get alone, in the same order, so
+/// its answer does not depend on the batch.
+#[inline(always)]
+fn implicit_ql<S: pulp::Simd, const L: usize>(
+    simd: S,
+    d: &mut [Lanes<L>],
+    e: &mut [Lanes<L>],
+    from: usize,
+    to: usize,
+    mut run: [bool; L],
+) -> [bool; L] {
+    let width = S::F64_LANES;
+    debug_assert_eq!(L % width, 0, "whole vectors per entry");
+    let vectors = L / width;
+    let mut l = [from; L];
+    let mut position = [usize::MAX; L];
+    let mut sweeps = [0; L];
+    let mut converged = [false; L];
     loop {
-        // Open (or close and reopen) sweeps where a chain has none in progress.
-        let mut steps = usize::MAX;
-        for chain in chains.iter_mut() {
-            while chain.state == ChainState::Running {
-                match &chain.sweep {
-                    Some(w) if w.i > w.l => {
-                        steps = steps.min(w.i - w.l);
-                        break;
-                    }
-                    _ => chain.step(),
+        // Each running lane opens a sweep over rows start..end (empty for the others).
+        let (mut start, mut end, mut block_end) = ([0.0; L], [0.0; L], [0; L]);
+        let (mut s, mut c, mut p) = ([1.0; L], [1.0; L], [0.0; L]);
+        let (mut top, mut bottom) = (usize::MAX, 0);
+        let mut searching = run;
+        while searching.contains(&true) {
+            // Advance past converged positions: l moves on while its block is l..=l.
+            for lane in 0..L {
+                if searching[lane] && l[lane] >= to {
+                    (searching[lane], run[lane], converged[lane]) = (false, false, true);
                 }
             }
-        }
-        if steps == usize::MAX {
-            return;
-        }
-        for _ in 0..steps {
-            for chain in chains.iter_mut() {
-                if let Some(w) = &mut chain.sweep
-                    && w.i > w.l
-                {
-                    sweep_step(chain.d, chain.e, w);
+            let m = block_ends(simd, d, e, &l, searching);
+            for lane in 0..L {
+                if !searching[lane] {
+                    continue;
                 }
+                if m[lane] == l[lane] {
+                    l[lane] += 1;
+                    continue;
+                }
+                searching[lane] = false;
+                if l[lane] != position[lane] {
+                    position[lane] = l[lane];
+                    sweeps[lane] = 0;
+                }
+                sweeps[lane] += 1;
+                if sweeps[lane] > MAX_SWEEPS {
+                    run[lane] = false;
+                    continue;
+                }
+                (start[lane], end[lane], block_end[lane]) =
+                    (l[lane] as f64, m[lane] as f64, m[lane]);
+                (top, bottom) = (top.min(l[lane]), bottom.max(m[lane]));
             }
+        }
+        let mut g = wilkinson_shifts(simd, d, e, &l, &block_end, &end);
+        if top == usize::MAX {
+            return converged;
+        }
+        let (zero, one, two) = (
+            simd.splat_f64s(0.0),
+            simd.splat_f64s(1.0),
+            simd.splat_f64s(2.0),
+        );
+        for i in (top..bottom).rev() {
+            let row = simd.splat_f64s(i as f64);
+            for v in 0..vectors {
+                let get = |x: &Lanes<L>| vector::<S, L>(x, v);
+                let mut active = simd.and_m64s(
+                    simd.less_than_or_equal_f64s(get(&start), row),
+                    simd.less_than_f64s(row, get(&end)),
+                );
+                let (ei, gv) = (get(&e[i]), get(&g));
+                let f = simd.mul_f64s(get(&s), ei);
+                let b = simd.mul_f64s(get(&c), ei);
+                // Plain root, not `hypot` (which costs several times more): the reduced
+                // operators' entries are far below the overflow threshold (checked finite).
+                let r = simd.sqrt_f64s(simd.add_f64s(simd.mul_f64s(f, f), simd.mul_f64s(gv, gv)));
+                let e_new = simd.select_f64s(active, r, get(&e[i + 1]));
+                set_vector::<S, L>(&mut e[i + 1], v, e_new);
+                let split = simd.and_m64s(active, simd.equal_f64s(r, zero));
+                if simd.first_true_m64s(split) < width {
+                    split_lanes(
+                        d,
+                        e,
+                        i,
+                        v * width..(v + 1) * width,
+                        &start,
+                        &mut end,
+                        &p,
+                        &block_end,
+                    );
+                    active = simd.and_m64s(active, simd.less_than_f64s(row, get(&end)));
+                }
+                let inverse = simd.div_f64s(one, r);
+                let s_new = simd.mul_f64s(f, inverse);
+                let c_new = simd.mul_f64s(gv, inverse);
+                let pv = get(&p);
+                let shifted = simd.sub_f64s(get(&d[i + 1]), pv);
+                let r = simd.add_f64s(
+                    simd.mul_f64s(simd.sub_f64s(get(&d[i]), shifted), s_new),
+                    simd.mul_f64s(c_new, simd.mul_f64s(two, b)),
+                );
+                let p_new = simd.mul_f64s(s_new, r);
+                let d_new = simd.select_f64s(active, simd.add_f64s(shifted, p_new), get(&d[i + 1]));
+                let g_new = simd.sub_f64s(simd.mul_f64s(c_new, r), b);
+                let (g_new, s_new, c_new, p_new) = (
+                    simd.select_f64s(active, g_new, gv),
+                    simd.select_f64s(active, s_new, get(&s)),
+                    simd.select_f64s(active, c_new, get(&c)),
+                    simd.select_f64s(active, p_new, pv),
+                );
+                set_vector::<S, L>(&mut d[i + 1], v, d_new);
+                set_vector::<S, L>(&mut g, v, g_new);
+                set_vector::<S, L>(&mut s, v, s_new);
+                set_vector::<S, L>(&mut c, v, c_new);
+                set_vector::<S, L>(&mut p, v, p_new);
+            }
+        }
+        // Close the sweeps that ran to their start.
+        for k in (0..L).filter(|&k| end[k] > 0.0) {
+            let start = start[k] as usize;
+            d[start][k] -= p[k];
+            e[start][k] = g[k];
+            e[block_end[k]][k] = 0.0;
         }
     }
 }
