@@ -73,13 +73,66 @@ fn reciprocal_or_zero<const L: usize>(x: Lanes<L>) -> Lanes<L> {
 pub struct Batch<const L: usize = LANES> {
     n: usize,
     /// Row-major entries, `a[i * n + j][lane]`; only the lower triangle (`j ≤ i`) is read.
-    a: Vec<Lanes<L>>,
-    diagonal: Vec<Lanes<L>>,
-    off_diagonal: Vec<Lanes<L>>,
+    a: Aligned<L>,
+    diagonal: Aligned<L>,
+    off_diagonal: Aligned<L>,
     /// The QL iteration's working copy of the tridiagonals (the originals stay in `diagonal`
     /// and `off_diagonal` for the Sturm check): `d`, and `e[i]` the element `(i + 1, i)`.
-    d: Vec<Lanes<L>>,
-    e: Vec<Lanes<L>>,
+    d: Aligned<L>,
+    e: Aligned<L>,
+}
+
+/// Entries `[f64; L]` starting on a 64-byte boundary (a cache line, an AVX-512 vector), so that
+/// no vector load or store of an entry straddles two lines: a `Vec<[f64; L]>` is only 8-byte
+/// aligned, and split accesses cost the Householder reduction and the QL rotations dearly.
+#[derive(Debug, Default)]
+struct Aligned<const L: usize> {
+    buffer: Vec<f64>,
+    offset: usize,
+    len: usize,
+}
+
+/// `f64`s per 64 bytes.
+const LINE: usize = 8;
+
+impl<const L: usize> Aligned<L> {
+    fn new(len: usize) -> Self {
+        let mut aligned = Self::default();
+        aligned.resize(len);
+        aligned
+    }
+
+    /// `len` entries, contents unspecified (zero in a new buffer): a [`Batch::reshape`].
+    fn resize(&mut self, len: usize) {
+        let needed = len * L + LINE;
+        if self.buffer.len() < needed {
+            self.buffer = vec![0.0; needed];
+            self.offset = (LINE - (self.buffer.as_ptr() as usize / 8) % LINE) % LINE;
+        }
+        self.len = len;
+    }
+}
+
+impl<const L: usize> Clone for Aligned<L> {
+    fn clone(&self) -> Self {
+        let mut copy = Self::new(self.len);
+        copy.copy_from_slice(self);
+        copy
+    }
+}
+
+impl<const L: usize> std::ops::Deref for Aligned<L> {
+    type Target = [Lanes<L>];
+
+    fn deref(&self) -> &[Lanes<L>] {
+        bytemuck::cast_slice(&self.buffer[self.offset..self.offset + self.len * L])
+    }
+}
+
+impl<const L: usize> std::ops::DerefMut for Aligned<L> {
+    fn deref_mut(&mut self) -> &mut [Lanes<L>] {
+        bytemuck::cast_slice_mut(&mut self.buffer[self.offset..self.offset + self.len * L])
+    }
 }
 
 impl<const L: usize> Default for Batch<L> {
@@ -94,11 +147,11 @@ impl<const L: usize> Batch<L> {
     pub fn new(n: usize) -> Self {
         Self {
             n,
-            a: vec![[0.0; L]; n * n],
-            diagonal: vec![[0.0; L]; n],
-            off_diagonal: vec![[0.0; L]; n],
-            d: vec![[0.0; L]; n],
-            e: vec![[0.0; L]; n],
+            a: Aligned::new(n * n),
+            diagonal: Aligned::new(n),
+            off_diagonal: Aligned::new(n),
+            d: Aligned::new(n),
+            e: Aligned::new(n),
         }
     }
 
@@ -107,11 +160,11 @@ impl<const L: usize> Batch<L> {
     /// unspecified: write the lower triangle before solving.
     pub fn reshape(&mut self, n: usize) {
         self.n = n;
-        self.a.resize(n * n, [0.0; L]);
-        self.diagonal.resize(n, [0.0; L]);
-        self.off_diagonal.resize(n, [0.0; L]);
-        self.d.resize(n, [0.0; L]);
-        self.e.resize(n, [0.0; L]);
+        self.a.resize(n * n);
+        self.diagonal.resize(n);
+        self.off_diagonal.resize(n);
+        self.d.resize(n);
+        self.e.resize(n);
     }
 
     /// The entries, row-major: `[i * n + j][lane]` is entry `(i, j)` of matrix `lane`. Only the
@@ -130,6 +183,26 @@ impl<const L: usize> Batch<L> {
     /// [`Batch::fill_linear`] for the lanes of `lanes` only (the others keep their entries):
     /// several operator families side by side in one batch.
     pub fn fill_linear_lanes(
+        &mut self,
+        lanes: std::ops::Range<usize>,
+        a0: &[f64],
+        nu: f64,
+        a1: &[f64],
+        parameters: &[f64],
+    ) {
+        pulp::Arch::new().dispatch(FillLinear {
+            batch: self,
+            lanes,
+            a0,
+            nu,
+            a1,
+            parameters,
+        });
+    }
+
+    /// [`Batch::fill_linear_lanes`], compiled inside [`FillLinear`]'s instruction set.
+    #[inline(always)]
+    fn fill_lanes(
         &mut self,
         lanes: std::ops::Range<usize>,
         a0: &[f64],
@@ -194,6 +267,17 @@ impl<const L: usize> Batch<L> {
         used: [bool; L],
         values: &mut [Vec<f64>],
     ) -> [bool; L] {
+        pulp::Arch::new().dispatch(Lowest {
+            batch: self,
+            k,
+            used,
+            values,
+        })
+    }
+
+    /// [`Batch::lowest_eigenvalues_where`], compiled inside [`Lowest`]'s instruction set.
+    #[inline(always)]
+    fn lowest_in_lanes(&mut self, k: usize, used: [bool; L], values: &mut [Vec<f64>]) -> [bool; L] {
         let n = self.n;
         assert!(k <= n, "k must not exceed n");
         let count = used.iter().rposition(|&u| u).map_or(0, |l| l + 1);
@@ -211,12 +295,7 @@ impl<const L: usize> Batch<L> {
             return ok;
         }
         // Non-finite lanes are reduced too (their arithmetic stays in their lane) and dropped.
-        pulp::Arch::new().dispatch(Householder {
-            a: &mut self.a,
-            n,
-            d: &mut self.diagonal,
-            e: &mut self.off_diagonal,
-        });
+        householder_tridiagonal(&mut self.a, n, &mut self.diagonal, &mut self.off_diagonal);
         // The QL iteration's convention: e[i] = (i + 1, i).
         self.d.copy_from_slice(&self.diagonal);
         self.e[..n - 1].copy_from_slice(&self.off_diagonal[1..]);
@@ -257,10 +336,7 @@ impl<const L: usize> Batch<L> {
         });
         let counts = if k < n {
             let (d, e) = (&self.diagonal, &self.off_diagonal);
-            pulp::Arch::new().dispatch(
-                #[inline(always)]
-                || sturm_counts(d, e, bound),
-            )
+            sturm_counts(d, e, bound)
         } else {
             [k as f64; L]
         };
@@ -338,21 +414,49 @@ fn sturm_counts<const L: usize>(d: &[Lanes<L>], e: &[Lanes<L>], x: Lanes<L>) -> 
     count
 }
 
-/// [`householder_tridiagonal`] as a `pulp` operation: compiled once per instruction set, the
-/// best one chosen at run time.
-struct Householder<'a, const L: usize> {
-    a: &'a mut [Lanes<L>],
-    n: usize,
-    d: &'a mut [Lanes<L>],
-    e: &'a mut [Lanes<L>],
+/// [`Batch::lowest_eigenvalues_where`] as a `pulp` operation: the probe, the bounds and the
+/// bookkeeping across lanes compiled for the chosen instruction set too (a closure handed to
+/// `dispatch` is not).
+struct Lowest<'a, const L: usize> {
+    batch: &'a mut Batch<L>,
+    k: usize,
+    used: [bool; L],
+    values: &'a mut [Vec<f64>],
 }
 
-impl<const L: usize> pulp::WithSimd for Householder<'_, L> {
+impl<const L: usize> pulp::WithSimd for Lowest<'_, L> {
+    type Output = [bool; L];
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> [bool; L] {
+        self.batch.lowest_in_lanes(self.k, self.used, self.values)
+    }
+}
+
+/// [`Batch::fill_linear_lanes`] as a `pulp` operation.
+struct FillLinear<'a, const L: usize> {
+    batch: &'a mut Batch<L>,
+    lanes: std::ops::Range<usize>,
+    a0: &'a [f64],
+    nu: f64,
+    a1: &'a [f64],
+    parameters: &'a [f64],
+}
+
+impl<const L: usize> pulp::WithSimd for FillLinear<'_, L> {
     type Output = ();
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _: S) {
-        householder_tridiagonal(self.a, self.n, self.d, self.e);
+        let Self {
+            batch,
+            lanes,
+            a0,
+            nu,
+            a1,
+            parameters,
+        } = self;
+        batch.fill_lanes(lanes, a0, nu, a1, parameters);
     }
 }
 
@@ -433,6 +537,9 @@ fn householder_tridiagonal<const L: usize>(
 
 /// Most QL sweeps per eigenvalue before giving up (not reached for finite input).
 const MAX_SWEEPS: usize = 60;
+
+/// Most SIMD vectors per batch entry in [`implicit_ql`] (a 16-lane batch without SIMD).
+const MAX_VECTORS: usize = 16;
 
 /// Where a rotation of row `i` found `r = 0` (an underflow: the matrix splits) in the active
 /// lanes of `lanes` (an active lane's `r` is now its `e[i + 1]`): recovers as the textbook
@@ -632,6 +739,10 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
     let width = S::F64_LANES;
     debug_assert_eq!(L % width, 0, "whole vectors per entry");
     let vectors = L / width;
+    assert!(
+        vectors <= MAX_VECTORS,
+        "at most {MAX_VECTORS} vectors per entry"
+    );
     let mut l = [from; L];
     let mut position = [usize::MAX; L];
     let mut sweeps = [0; L];
@@ -639,7 +750,6 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
     loop {
         // Each running lane opens a sweep over rows start..end (empty for the others).
         let (mut start, mut end, mut block_end) = ([0.0; L], [0.0; L], [0; L]);
-        let (mut s, mut c, mut p) = ([1.0; L], [1.0; L], [0.0; L]);
         let (mut top, mut bottom) = (usize::MAX, 0);
         let mut searching = run;
         while searching.contains(&true) {
@@ -673,7 +783,7 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
                 (top, bottom) = (top.min(l[lane]), bottom.max(m[lane]));
             }
         }
-        let mut g = wilkinson_shifts(simd, d, e, &l, &block_end, &end);
+        let g = wilkinson_shifts(simd, d, e, &l, &block_end, &end);
         if top == usize::MAX {
             return converged;
         }
@@ -682,17 +792,28 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
             simd.splat_f64s(1.0),
             simd.splat_f64s(2.0),
         );
+        // The rotation state per vector, in registers (arrays of vectors that the compiler
+        // unrolls, not lane arrays read and written through memory every row).
+        let mut state = [[zero; 4]; MAX_VECTORS];
+        let mut starts = [zero; MAX_VECTORS];
+        let mut ends = [zero; MAX_VECTORS];
+        for v in 0..vectors {
+            let get = |x: &Lanes<L>| vector::<S, L>(x, v);
+            state[v] = [get(&g), one, one, zero];
+            (starts[v], ends[v]) = (get(&start), get(&end));
+        }
         for i in (top..bottom).rev() {
             let row = simd.splat_f64s(i as f64);
             for v in 0..vectors {
                 let get = |x: &Lanes<L>| vector::<S, L>(x, v);
+                let [gv, sv, cv, pv] = state[v];
                 let mut active = simd.and_m64s(
-                    simd.less_than_or_equal_f64s(get(&start), row),
-                    simd.less_than_f64s(row, get(&end)),
+                    simd.less_than_or_equal_f64s(starts[v], row),
+                    simd.less_than_f64s(row, ends[v]),
                 );
-                let (ei, gv) = (get(&e[i]), get(&g));
-                let f = simd.mul_f64s(get(&s), ei);
-                let b = simd.mul_f64s(get(&c), ei);
+                let ei = get(&e[i]);
+                let f = simd.mul_f64s(sv, ei);
+                let b = simd.mul_f64s(cv, ei);
                 // Plain root, not `hypot` (which costs several times more): the reduced
                 // operators' entries are far below the overflow threshold (checked finite).
                 let r = simd.sqrt_f64s(simd.add_f64s(simd.mul_f64s(f, f), simd.mul_f64s(gv, gv)));
@@ -700,22 +821,16 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
                 set_vector::<S, L>(&mut e[i + 1], v, e_new);
                 let split = simd.and_m64s(active, simd.equal_f64s(r, zero));
                 if simd.first_true_m64s(split) < width {
-                    split_lanes(
-                        d,
-                        e,
-                        i,
-                        v * width..(v + 1) * width,
-                        &start,
-                        &mut end,
-                        &p,
-                        &block_end,
-                    );
-                    active = simd.and_m64s(active, simd.less_than_f64s(row, get(&end)));
+                    let mut p = [0.0; L];
+                    set_vector::<S, L>(&mut p, v, pv);
+                    let lanes = v * width..(v + 1) * width;
+                    split_lanes(d, e, i, lanes, &start, &mut end, &p, &block_end);
+                    ends[v] = get(&end);
+                    active = simd.and_m64s(active, simd.less_than_f64s(row, ends[v]));
                 }
                 let inverse = simd.div_f64s(one, r);
                 let s_new = simd.mul_f64s(f, inverse);
                 let c_new = simd.mul_f64s(gv, inverse);
-                let pv = get(&p);
                 let shifted = simd.sub_f64s(get(&d[i + 1]), pv);
                 let r = simd.add_f64s(
                     simd.mul_f64s(simd.sub_f64s(get(&d[i]), shifted), s_new),
@@ -723,19 +838,20 @@ fn implicit_ql<S: pulp::Simd, const L: usize>(
                 );
                 let p_new = simd.mul_f64s(s_new, r);
                 let d_new = simd.select_f64s(active, simd.add_f64s(shifted, p_new), get(&d[i + 1]));
-                let g_new = simd.sub_f64s(simd.mul_f64s(c_new, r), b);
-                let (g_new, s_new, c_new, p_new) = (
-                    simd.select_f64s(active, g_new, gv),
-                    simd.select_f64s(active, s_new, get(&s)),
-                    simd.select_f64s(active, c_new, get(&c)),
-                    simd.select_f64s(active, p_new, pv),
-                );
                 set_vector::<S, L>(&mut d[i + 1], v, d_new);
-                set_vector::<S, L>(&mut g, v, g_new);
-                set_vector::<S, L>(&mut s, v, s_new);
-                set_vector::<S, L>(&mut c, v, c_new);
-                set_vector::<S, L>(&mut p, v, p_new);
+                let g_new = simd.sub_f64s(simd.mul_f64s(c_new, r), b);
+                state[v] = [
+                    simd.select_f64s(active, g_new, gv),
+                    simd.select_f64s(active, s_new, sv),
+                    simd.select_f64s(active, c_new, cv),
+                    simd.select_f64s(active, p_new, pv),
+                ];
             }
+        }
+        let (mut g, mut p) = ([0.0; L], [0.0; L]);
+        for v in 0..vectors {
+            set_vector::<S, L>(&mut g, v, state[v][0]);
+            set_vector::<S, L>(&mut p, v, state[v][3]);
         }
         // Close the sweeps that ran to their start.
         for k in (0..L).filter(|&k| end[k] > 0.0) {
