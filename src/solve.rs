@@ -233,7 +233,7 @@ impl ModalSystem {
     }
 
     /// The dense path's per-request operator `B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'`, row-major.
-    fn family_operators(&self, problem: &Problem, stiffening: &mut Vec<f64>) {
+    fn stiffening_operator(&self, problem: &Problem, stiffening: &mut Vec<f64>) {
         let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
         let [hub, spin, slope] = &self.row_major[1..] else {
             unreachable!("four operators")
@@ -270,7 +270,7 @@ fn side_by_side(
             batches,
         } = scratch;
         for (system, stiffening) in systems.iter().zip(stiffenings.iter_mut()) {
-            system.family_operators(problem, stiffening);
+            system.stiffening_operator(problem, stiffening);
         }
         let families: Vec<LinearFamily<'_>> = systems
             .iter()
