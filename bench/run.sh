@@ -2,7 +2,7 @@
 # Side by side (issue 7): the SciPy baseline and spinmodes in the same run, on this machine.
 #   bash bench/run.sh                 # 10 s per load point
 #   DURATION=30 bash bench/run.sh
-# Prints: SciPy tables/s; spinmodes requests/s, p50, p99 at 32 and 64 connections (each
+# Prints: SciPy tables/s; spinmodes requests/s, p50, p99 at 32, 48 and 64 connections (each
 # request the default table with its own speed list) and the ratio; then the fine-mesh table,
 # spinmodes (banded path) beside SciPy (dense eigh and sparse eigsh shift-invert).
 set -euo pipefail
@@ -27,7 +27,7 @@ trap 'kill $pid 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf http://127.0.0.1:$PORT/healthz >/dev/null && break; sleep 0.1; done
 # Warm the matrix cache (the only thing the varied speed lists let help).
 curl -sf -XPOST -H 'content-type: application/json' -d '{}' http://127.0.0.1:$PORT/v1/frequencies >/dev/null
-for c in 32 64; do
+for c in 32 48 64; do
   out=$(wrk -t1 -c$c -d"${DURATION}s" --latency -s bench/varied.lua http://127.0.0.1:$PORT/v1/frequencies)
   rps=$(echo "$out" | awk '/Requests\/sec/ {print $2}')
   p50=$(echo "$out" | awk '$1=="50%" {print $2}')
