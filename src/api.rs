@@ -27,8 +27,6 @@ use serde_json::json;
 use tokio::sync::Semaphore;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::limit::RequestBodyLimitLayer;
-use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
-use tower_http::timeout::TimeoutLayer;
 
 use crate::api::compute::solve_study;
 use crate::api::error::{ApiError, JsonBody, PROBLEM_JSON};
@@ -133,14 +131,8 @@ pub fn app(state: AppState) -> Router {
         .layer(axum::extract::DefaultBodyLimit::max(body_limit))
         // Refuses a declared Content-Length over the limit before reading any of the body.
         .layer(RequestBodyLimitLayer::new(body_limit))
-        .layer(TimeoutLayer::with_status_code(
-            StatusCode::SERVICE_UNAVAILABLE,
-            timeout,
-        ))
-        .layer(middleware::from_fn(track_metrics))
         .layer(CatchPanicLayer::custom(panic_response))
-        .layer(PropagateRequestIdLayer::x_request_id())
-        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+        .layer(middleware::from_fn_with_state(timeout, around_each_request))
 }
 
 /// Response formats, chosen by the `Accept` header.
@@ -578,18 +570,46 @@ fn problem_for_bare_errors(response: Response) -> Response {
     ApiError::new(status, kind, detail).into_response()
 }
 
-/// Request counts and latencies by route and status, and the access log: one line per
-/// request (`INFO`; `ERROR` for a 5xx) with method, route, status, latency and request id.
-/// One event and no span per request: a span per request cost about as much again. Error
-/// responses that a layer produced bare get their problem+json body here first.
-async fn track_metrics(req: Request, next: Next) -> Response {
+/// What every request goes through, in one middleware (three tower layers did it for about
+/// 3 % of the service's CPU): its id (`x-request-id`: the client's, or a new UUID; echoed on
+/// the response), the time limit (`request_timeout_seconds`: 503 problem), request counts and
+/// latencies by route and status, and the access log: one line per request (`INFO`; `ERROR`
+/// for a 5xx) with method, route, status, latency and request id. One event and no span per
+/// request: a span per request cost about as much again. Error responses that a layer
+/// produced bare get their problem+json body here.
+async fn around_each_request(
+    State(timeout): State<Duration>,
+    mut req: Request,
+    next: Next,
+) -> Response {
     let start = Instant::now();
     let matched = req.extensions().get::<MatchedPath>().cloned();
     // The path itself only where no route matched (it is the route otherwise).
     let path = matched.is_none().then(|| req.uri().path().to_string());
     let method = req.method().clone();
-    let request_id = req.headers().get("x-request-id").cloned();
-    let mut response = problem_for_bare_errors(next.run(req).await);
+    let request_id = match req.headers().get(REQUEST_ID) {
+        Some(id) => id.clone(),
+        None => {
+            let mut text = [0; uuid::fmt::Hyphenated::LENGTH];
+            let text = uuid::Uuid::new_v4().hyphenated().encode_lower(&mut text);
+            let id = HeaderValue::from_str(text).expect("a UUID is a valid header value");
+            req.headers_mut().insert(REQUEST_ID, id.clone());
+            id
+        }
+    };
+    let mut response = match tokio::time::timeout(timeout, next.run(req)).await {
+        Ok(response) => problem_for_bare_errors(response),
+        Err(_) => ApiError::new(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "timeout",
+            "the request exceeded the time limit",
+        )
+        .into_response(),
+    };
+    response
+        .headers_mut()
+        .entry(REQUEST_ID)
+        .or_insert_with(|| request_id.clone());
     let status = response.status();
     if status == StatusCode::SERVICE_UNAVAILABLE
         && !response.headers().contains_key(header::RETRY_AFTER)
@@ -600,10 +620,7 @@ async fn track_metrics(req: Request, next: Next) -> Response {
     }
     let seconds = start.elapsed().as_secs_f64();
     let route = matched.as_ref().map_or("unmatched", MatchedPath::as_str);
-    let id = request_id
-        .as_ref()
-        .and_then(|v| v.to_str().ok())
-        .unwrap_or("-");
+    let id = request_id.to_str().unwrap_or("-");
     if status.is_server_error() {
         tracing::error!(
             method = method.as_str(),
@@ -628,6 +645,9 @@ async fn track_metrics(req: Request, next: Next) -> Response {
     REQUEST_METRICS.with_borrow_mut(|m| m.record(route, &method, status.as_u16(), seconds));
     response
 }
+
+/// The request id header.
+const REQUEST_ID: header::HeaderName = header::HeaderName::from_static("x-request-id");
 
 thread_local! {
     static REQUEST_METRICS: std::cell::RefCell<RequestMetrics> = Default::default();
