@@ -75,12 +75,8 @@ impl SpeedSolution {
 pub struct ModalSystem {
     tip_mass_ratio: f64,
     lower: Mat<f64>,
-    stiffness: Mat<f64>,
-    hub_stiffening: Mat<f64>,
-    spin_stiffening: Mat<f64>,
-    slope_gram: Mat<f64>,
-    /// The same four transformed matrices (`K̄'`, `C̄₀'`, `C̄₁'`, `Ḡ'`) row-major, for the dense
-    /// path's batches (read contiguously per request).
+    /// The transformed `K̄'`, `C̄₀'`, `C̄₁'`, `Ḡ'`, row-major `n × n` (the dense path's
+    /// batches read them contiguously per request).
     row_major: [Vec<f64>; 4],
 }
 
@@ -115,18 +111,18 @@ impl ModalSystem {
             let z = congruence(&lower, x);
             Mat::from_fn(n, n, |i, j| 0.5 * (z[(i, j)] + z[(j, i)]))
         };
-        let stiffness = transform(&assembled.stiffness);
-        let hub_stiffening = transform(&assembled.hub_stiffening);
-        let spin_stiffening = transform(&assembled.spin_stiffening);
-        let slope_gram = transform(&assembled.slope_gram);
-        let row_major = [&stiffness, &hub_stiffening, &spin_stiffening, &slope_gram]
-            .map(|x| (0..n * n).map(|k| x[(k / n, k % n)]).collect());
+        let row_major = [
+            &assembled.stiffness,
+            &assembled.hub_stiffening,
+            &assembled.spin_stiffening,
+            &assembled.slope_gram,
+        ]
+        .map(|x| {
+            let z = transform(x);
+            (0..n * n).map(|k| z[(k / n, k % n)]).collect()
+        });
         Ok(Self {
             tip_mass_ratio,
-            stiffness,
-            hub_stiffening,
-            spin_stiffening,
-            slope_gram,
             row_major,
             lower,
         })
@@ -144,7 +140,7 @@ impl ModalSystem {
 
     /// Approximate heap size in bytes (for the cache's weigher).
     pub fn size_bytes(&self) -> usize {
-        9 * self.dofs() * self.dofs() * std::mem::size_of::<f64>()
+        5 * self.dofs() * self.dofs() * std::mem::size_of::<f64>()
     }
 
     /// The transformed flapwise stiffness `L⁻¹ (ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ)) L⁻ᵀ`.
@@ -153,11 +149,10 @@ impl ModalSystem {
         let (nu, delta) = (problem.nu, problem.hub_ratio);
         let tip = self.tip_mass_ratio * (delta + 1.0);
         let n = self.dofs();
+        let [stiffness, hub, spin, slope] = &self.row_major;
         Mat::from_fn(n, n, |i, j| {
-            nu * self.stiffness[(i, j)]
-                + g2 * (delta * self.hub_stiffening[(i, j)]
-                    + self.spin_stiffening[(i, j)]
-                    + tip * self.slope_gram[(i, j)])
+            let k = i * n + j;
+            nu * stiffness[k] + g2 * (delta * hub[k] + spin[k] + tip * slope[k])
         })
     }
 
@@ -235,9 +230,7 @@ impl ModalSystem {
     /// The dense path's per-request operator `B = δ C̄₀' + C̄₁' + μ(δ + 1) Ḡ'`, row-major.
     fn stiffening_operator(&self, problem: &Problem, stiffening: &mut Vec<f64>) {
         let tip = self.tip_mass_ratio * (problem.hub_ratio + 1.0);
-        let [hub, spin, slope] = &self.row_major[1..] else {
-            unreachable!("four operators")
-        };
+        let [_, hub, spin, slope] = &self.row_major;
         stiffening.clear();
         stiffening.extend(
             hub.iter()
@@ -585,28 +578,34 @@ pub fn solve_all(
     problem: &Problem,
     speed_ratios: &[f64],
 ) -> Vec<Result<Vec<SpeedSolution>, ModelError>> {
-    let pairable = |i: usize| match jobs[i] {
-        (Solver::Dense(system), _, options) if options.mode_shape_stations == 0 => check_request(
-            problem,
-            system.tip_mass_ratio,
-            system.dofs(),
-            options.num_frequencies,
-            speed_ratios,
-        )
-        .ok()
-        .map(|()| (system, system.dofs(), options.num_frequencies)),
-        _ => None,
-    };
+    // Per job, once: the system and (size, k) if it may share a batch.
+    let pairable: Vec<Option<(&ModalSystem, usize, usize)>> = jobs
+        .iter()
+        .map(|job| match *job {
+            (Solver::Dense(system), _, options) if options.mode_shape_stations == 0 => {
+                check_request(
+                    problem,
+                    system.tip_mass_ratio,
+                    system.dofs(),
+                    options.num_frequencies,
+                    speed_ratios,
+                )
+                .ok()
+                .map(|()| (system, system.dofs(), options.num_frequencies))
+            }
+            _ => None,
+        })
+        .collect();
     let mut out: Vec<Option<Result<Vec<SpeedSolution>, ModelError>>> =
         jobs.iter().map(|_| None).collect();
     for i in 0..jobs.len() {
         if out[i].is_some() {
             continue;
         }
-        let partner = pairable(i).and_then(|(a, n, k)| {
+        let partner = pairable[i].and_then(|(a, n, k)| {
             (i + 1..jobs.len())
                 .filter(|&j| out[j].is_none())
-                .find_map(|j| match pairable(j) {
+                .find_map(|j| match pairable[j] {
                     Some((b, m, q)) if (m, q) == (n, k) => Some((j, a, b, k)),
                     _ => None,
                 })

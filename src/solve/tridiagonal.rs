@@ -210,45 +210,6 @@ impl<const L: usize> Batch<L> {
         });
     }
 
-    /// [`Batch::fill_linear_lanes`], compiled inside [`FillLinear`]'s instruction set.
-    #[inline(always)]
-    fn fill_lanes(
-        &mut self,
-        lanes: std::ops::Range<usize>,
-        a0: &[f64],
-        nu: f64,
-        a1: &[f64],
-        parameters: &[f64],
-    ) {
-        let n = self.n;
-        assert!(
-            a0.len() == n * n && a1.len() == n * n,
-            "matrices must be n × n"
-        );
-        assert!(lanes.end <= L, "lanes {lanes:?} outside the batch's {L}");
-        assert!(
-            (1..=lanes.len()).contains(&parameters.len()),
-            "1 to {} parameters for lanes {lanes:?}",
-            lanes.len()
-        );
-        let last = parameters[parameters.len() - 1];
-        let mut t = [0.0; L];
-        for (j, t) in t[lanes.clone()].iter_mut().enumerate() {
-            *t = parameters.get(j).copied().unwrap_or(last);
-        }
-        let t = &t[lanes.clone()];
-        for i in 0..n {
-            let rows = self.a[i * n..=i * n + i].iter_mut();
-            for ((entry, &x0), &x1) in rows.zip(&a0[i * n..=i * n + i]).zip(&a1[i * n..=i * n + i])
-            {
-                let x0 = nu * x0;
-                for (x, &t) in entry[lanes.clone()].iter_mut().zip(t) {
-                    *x = x0 + t * x1;
-                }
-            }
-        }
-    }
-
     /// The lowest `k` eigenvalues (ascending) of the first `count` matrices into
     /// `values[..count]`; returns per lane whether it succeeded (`false`: the matrix is not
     /// finite, or the QL iteration did not converge in 60 sweeps per eigenvalue, not seen for
@@ -449,7 +410,8 @@ impl<const L: usize> pulp::WithSimd for Lowest<'_, L> {
     }
 }
 
-/// [`Batch::fill_linear_lanes`] as a `pulp` operation.
+/// [`Batch::fill_linear_lanes`] as a `pulp` operation (the work itself, compiled for the
+/// chosen instruction set).
 struct FillLinear<'a, const L: usize> {
     batch: &'a mut Batch<L>,
     lanes: std::ops::Range<usize>,
@@ -472,7 +434,33 @@ impl<const L: usize> pulp::WithSimd for FillLinear<'_, L> {
             a1,
             parameters,
         } = self;
-        batch.fill_lanes(lanes, a0, nu, a1, parameters);
+        let n = batch.n;
+        assert!(
+            a0.len() == n * n && a1.len() == n * n,
+            "matrices must be n × n"
+        );
+        assert!(lanes.end <= L, "lanes {lanes:?} outside the batch's {L}");
+        assert!(
+            (1..=lanes.len()).contains(&parameters.len()),
+            "1 to {} parameters for lanes {lanes:?}",
+            lanes.len()
+        );
+        let last = parameters[parameters.len() - 1];
+        let mut t = [0.0; L];
+        for (j, t) in t[lanes.clone()].iter_mut().enumerate() {
+            *t = parameters.get(j).copied().unwrap_or(last);
+        }
+        let t = &t[lanes.clone()];
+        for i in 0..n {
+            let rows = batch.a[i * n..=i * n + i].iter_mut();
+            for ((entry, &x0), &x1) in rows.zip(&a0[i * n..=i * n + i]).zip(&a1[i * n..=i * n + i])
+            {
+                let x0 = nu * x0;
+                for (x, &t) in entry[lanes.clone()].iter_mut().zip(t) {
+                    *x = x0 + t * x1;
+                }
+            }
+        }
     }
 }
 
