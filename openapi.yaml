@@ -91,9 +91,20 @@ paths:
       summary: Campbell diagram, modes against speed, with per-revolution excitation lines.
       description: |
         The body of /v1/frequencies plus `excitation_orders` and `axes`; speeds as a list or a
-        range (default speed_range 0 to 20 in 41 steps). SVG by default; `Accept:
-        application/json` gives the data behind the picture, including every crossing of an
-        excitation line `ω̄ = order · γ` with a mode (refined by bisection); `text/csv` the tables.
+        range (default speed_range 0 to 20 in 41 steps). JSON by default (the data behind the
+        picture, including every crossing of an excitation line `ω̄ = order · γ` with a mode,
+        refined by bisection); `Accept: image/svg+xml` the picture; `text/csv` the frequency
+        table, or with `?table=crossings` the crossings (one line per order, method, mode and
+        crossing).
+      parameters:
+        - name: table
+          in: query
+          required: false
+          description: Which table the CSV form holds.
+          schema:
+            type: string
+            enum: [frequencies, crossings]
+            default: frequencies
       requestBody:
         required: true
         content:
@@ -102,14 +113,18 @@ paths:
               $ref: '#/components/schemas/CampbellRequest'
       responses:
         '200':
-          description: The diagram.
-          content:
-            image/svg+xml:
+          description: The diagram's data (JSON), its picture (SVG) or a table (CSV).
+          headers:
+            Vary:
               schema:
                 type: string
+          content:
             application/json:
               schema:
                 $ref: '#/components/schemas/CampbellResponse'
+            image/svg+xml:
+              schema:
+                type: string
             text/csv:
               schema:
                 type: string
@@ -211,10 +226,10 @@ paths:
   /v1/transient:
     post:
       operationId: transient
-      summary: The spin-up transient (MODEL.md §9) per method and model, the tip followed in time.
+      summary: The spin-up transient (docs/model.md §9) per method and model, the tip followed in time.
       description: |
         The beam, spun up along θ̇(t) = Ω_s t/T_s − (Ω_s/2π) sin(2πt/T_s) (then Ω_s), with the
-        coupled axial-bending equations of MODEL.md §9, first-order (geometric stiffening kept)
+        coupled axial-bending equations of docs/model.md §9, first-order (geometric stiffening kept)
         and zero-order (dropped) models, integrated by the generalized-α method (ρ∞ = 0.8,
         fixed step ≤ max_step). A history that grows without bound (|tip| above the beam
         length) stops there with diverged true and diverged_at; series never hold inf or NaN.
@@ -288,10 +303,13 @@ paths:
       operationId: metrics
       summary: Prometheus text exposition.
       description: |
+        Every series has a `# HELP` line. `method` is the HTTP verb; `discretization` is amm,
+        fem or pim.
         spinmodes_http_requests_total{route,method,status},
         spinmodes_http_request_duration_seconds{route,method} (histogram),
-        spinmodes_cache_hits_total{method}, spinmodes_cache_misses_total{method},
-        spinmodes_assembly_seconds{method}, spinmodes_solve_seconds{method} (histograms),
+        spinmodes_cache_hits_total{discretization}, spinmodes_cache_misses_total{discretization},
+        spinmodes_assembly_seconds{discretization}, spinmodes_solve_seconds{discretization},
+        spinmodes_reference_seconds, spinmodes_transient_seconds{discretization} (histograms),
         spinmodes_cache_entries, spinmodes_cache_bytes, spinmodes_cache_capacity_bytes,
         spinmodes_rejected_overload_total.
       responses:
@@ -423,8 +441,7 @@ components:
           type: integer
           minimum: 2
           maximum: 1001
-          default: 21
-          description: Evenly spaced stations β = x/L for mode shapes (only with mode_shapes true).
+          description: Evenly spaced stations β = x/L for mode shapes, only with mode_shapes true (then 21 when not given; no schema default, since the field is refused without mode_shapes).
         speed_range:
           $ref: '#/components/schemas/Range'
         angular_speed_range:
@@ -440,7 +457,7 @@ components:
           enum: [bending, axial_bending, gyroscopic]
           default: bending
           description: |
-            The model (MODEL.md §9). bending: transverse DOFs only (the paper's modal model).
+            The model (docs/model.md §9). bending: transverse DOFs only (the paper's modal model).
             axial_bending: axial DOFs beside the transverse ones, coupled by the FGM
             bending-stretching stiffness K_2 (no Coriolis term); for graded beams it is 1-3 %
             below the bending model. gyroscopic: also the Coriolis term (frequencies from the
@@ -522,8 +539,7 @@ components:
           type: integer
           minimum: 2
           maximum: 1001
-          default: 21
-          description: Evenly spaced stations β = x/L for mode shapes (only with mode_shapes true).
+          description: Evenly spaced stations β = x/L for mode shapes, only with mode_shapes true (then 21 when not given; no schema default, since the field is refused without mode_shapes).
         speed_range:
           $ref: '#/components/schemas/Range'
         angular_speed_range:
@@ -613,8 +629,7 @@ components:
           type: integer
           minimum: 2
           maximum: 1001
-          default: 21
-          description: Evenly spaced stations β = x/L for mode shapes (only with mode_shapes true).
+          description: Evenly spaced stations β = x/L for mode shapes, only with mode_shapes true (then 21 when not given; no schema default, since the field is refused without mode_shapes).
         speed_range:
           $ref: '#/components/schemas/Range'
         angular_speed_range:
@@ -636,8 +651,8 @@ components:
       type: object
       additionalProperties: false
       description: |
-        Beyond this schema the server also rejects (422, naming the field): mode_shape_stations
-        without mode_shapes true; PIM support_nodes above nodes; num_frequencies above the
+        Beyond this schema the server also rejects (422, naming the field): more than 10
+        speeds; PIM support_nodes above nodes; num_frequencies above the
         largest method's DOF count; a speed ratio above 1e4 once rad/s or rpm are converted;
         sizes and moduli whose dimensionless groups overflow or underflow double precision; and
         total work (Σ speeds × cost per speed, see the top) above 2e9 or more than 2,000,000 mode-shape values.
@@ -703,16 +718,14 @@ components:
           type: integer
           minimum: 2
           maximum: 1001
-          default: 21
-          description: Evenly spaced stations β = x/L for mode shapes (only with mode_shapes true).
+          default: 101
+          description: Evenly spaced stations β = x/L.
         speed_range:
           $ref: '#/components/schemas/Range'
         angular_speed_range:
           $ref: '#/components/schemas/Range'
         rpm_range:
           $ref: '#/components/schemas/Range'
-        axes:
-          $ref: '#/components/schemas/Axes'
     Range:
       type: object
       additionalProperties: false
@@ -1228,43 +1241,129 @@ components:
           type: object
         limits:
           type: object
-          required: [max_body_bytes, max_methods, max_speeds, max_modes, max_elements, max_nodes, max_work, request_timeout_seconds, body_timeout_seconds]
+          additionalProperties: false
+          description: Every limit in force; `default` is the value when no flag or environment variable sets it.
+          required: [max_body_bytes, max_methods, max_speeds, max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_work, max_mode_shape_values, max_mode_shape_speeds, max_reference_frequencies, max_excitation_orders, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, inline_work]
           properties:
             max_body_bytes:
               type: integer
+              default: 1048576
+              description: Largest request body, bytes (413 beyond).
             max_methods:
               type: integer
+              default: 8
+              description: Most methods in one request.
             max_speeds:
               type: integer
+              default: 1000
+              description: Most speeds in one request.
             max_speed_ratio:
               type: number
+              default: 10000.0
+              description: Largest speed ratio γ.
             max_modes:
               type: integer
+              default: 60
+              description: Most AMM modes.
             max_elements:
               type: integer
+              default: 10000
+              description: Most FEM elements.
             max_nodes:
               type: integer
+              default: 10001
+              description: Most PIM nodes.
             max_support_nodes:
               type: integer
+              default: 8
+              description: Most PIM support nodes.
             max_gauss_points:
               type: integer
+              default: 20
+              description: Most PIM Gauss points per cell.
             max_num_frequencies:
               type: integer
+              default: 50
+              description: Most frequencies per speed.
             max_mode_shape_stations:
               type: integer
+              default: 1001
+              description: Most mode-shape stations.
             max_work:
               type: number
+              default: 2000000000.0
+              description: Largest total work, Σ speeds × cost per speed (DOFs³ dense, 64·DOFs·(band + 16) banded).
             max_mode_shape_values:
               type: integer
+              default: 2000000
+              description: Most mode-shape values in one answer.
+            max_mode_shape_speeds:
+              type: integer
+              default: 10
+              description: Most speeds in one /v1/mode-shapes request.
+            max_reference_frequencies:
+              type: integer
+              default: 20
+              description: Most frequencies a converged reference gives.
+            max_excitation_orders:
+              type: integer
+              default: 10
+              description: Most excitation orders on a Campbell diagram.
+            max_coupled_dofs:
+              type: integer
+              default: 200
+              description: Most transverse DOFs per method for the coupled models.
+            max_transient_dofs:
+              type: integer
+              default: 100
+              description: Most transverse DOFs per method in a transient.
+            max_samples:
+              type: integer
+              default: 10001
+              description: Most samples per transient history.
+            min_step:
+              type: number
+              default: 0.0001
+              description: Smallest transient integration step, s.
+            max_steps:
+              type: integer
+              default: 200000
+              description: Most integration steps per transient history.
+            max_duration:
+              type: number
+              default: 600.0
+              description: Longest simulated time and ramp time, s.
+            max_final_speed:
+              type: number
+              default: 1000.0
+              description: Largest transient final speed, rad/s.
+            max_reference_speeds:
+              type: integer
+              default: 50
+              description: Most speeds with a converged reference.
+            max_gradient_indices:
+              type: integer
+              default: 50
+              description: Most gradient indices in one sweep.
             request_timeout_seconds:
               type: number
+              default: 30.0
+              description: Time limit per request, s (503 beyond).
             body_timeout_seconds:
               type: number
+              default: 10.0
+              description: Time for the request body to arrive, s (408 beyond).
             max_concurrent_heavy:
               type: integer
+              default: 2
+              description: Heavy requests solved at once.
             max_queued_heavy:
               type: integer
+              default: 16
+              description: Heavy requests that may wait for a slot before 503.
             inline_work:
               type: number
+              default: 2000000.0
+              description: Work below which a request is solved on its connection's thread.
         cache:
           type: object

@@ -6,9 +6,9 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use spinmodes::api::compute::solve_study;
-use spinmodes::api::request::FrequencyRequest;
+use spinmodes::api::requests::{StudyRequest, frequencies};
 use spinmodes::cache::ModelCache;
+use spinmodes::study::solve;
 use spinmodes::{Bending, Discretization, Problem, SolveOptions, Solver};
 
 const PAPER_SPEEDS: [f64; 7] = [1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 20.0];
@@ -43,8 +43,7 @@ fn assembly(c: &mut Criterion) {
     for d in methods() {
         group.bench_function(d.method(), |b| {
             b.iter(|| {
-                let basis = d.build().unwrap();
-                black_box(Solver::prepare(basis.as_ref(), 0.0).unwrap());
+                black_box(Solver::build(&d, 0.0).unwrap());
             })
         });
     }
@@ -55,37 +54,28 @@ fn one_speed(c: &mut Criterion) {
     let p = paper_problem();
     let mut group = c.benchmark_group("one_speed");
     for d in methods() {
-        let basis = d.build().unwrap();
-        let solver = Solver::prepare(basis.as_ref(), 0.0).unwrap();
+        let solver = Solver::build(&d, 0.0).unwrap();
         group.bench_function(d.method(), |b| {
-            b.iter(|| {
-                black_box(
-                    solver
-                        .solve(&p, &[10.0], options(&d), basis.as_ref())
-                        .unwrap(),
-                )
-            })
+            b.iter(|| black_box(solver.solve(&p, &[10.0], options(&d)).unwrap()))
         });
     }
     group.finish();
 }
 
 fn default_table(c: &mut Criterion) {
-    let study = serde_json::from_str::<FrequencyRequest>("{}")
-        .unwrap()
-        .validate(&spinmodes::api::limits::Limits::default())
-        .unwrap();
+    let request = serde_json::from_str::<StudyRequest>("{}").unwrap();
+    let study = frequencies::study(&request, &spinmodes::api::limits::Limits::default()).unwrap();
     let mut group = c.benchmark_group("default_table");
     group.bench_function("cold", |b| {
         b.iter(|| {
             let cache = ModelCache::new(0);
-            black_box(solve_study(&study, &cache).unwrap())
+            black_box(solve(&study, &cache).unwrap())
         })
     });
     let cache = ModelCache::new(64 << 20);
-    solve_study(&study, &cache).unwrap();
+    solve(&study, &cache).unwrap();
     group.bench_function("warm", |b| {
-        b.iter(|| black_box(solve_study(&study, &cache).unwrap()))
+        b.iter(|| black_box(solve(&study, &cache).unwrap()))
     });
     group.finish();
 }
@@ -103,14 +93,13 @@ fn fine_meshes(c: &mut Criterion) {
                 gauss_points: 4,
             },
         ] {
-            let basis = d.build().unwrap();
-            let solver = Solver::prepare(basis.as_ref(), p.tip_mass_ratio).unwrap();
+            let solver = Solver::build(&d, p.tip_mass_ratio).unwrap();
             let o = SolveOptions {
                 num_frequencies: 5,
                 mode_shape_stations: 0,
             };
             group.bench_with_input(BenchmarkId::new(d.method(), dofs), &dofs, |b, _| {
-                b.iter(|| black_box(solver.solve(&p, &PAPER_SPEEDS, o, basis.as_ref()).unwrap()))
+                b.iter(|| black_box(solver.solve(&p, &PAPER_SPEEDS, o).unwrap()))
             });
         }
     }

@@ -30,13 +30,13 @@ fn main() {
         ] {
             let start = Instant::now();
             let basis = d.build().unwrap();
-            let solver = Solver::prepare(basis.as_ref(), 0.0).unwrap();
+            let solver = Solver::prepare(basis, 0.0).unwrap();
             let prepare = start.elapsed().as_secs_f64();
             let best = |speeds: &[f64]| {
                 (0..3)
                     .map(|_| {
                         let t = Instant::now();
-                        let s = solver.solve(&p, speeds, options, basis.as_ref()).unwrap();
+                        let s = solver.solve(&p, speeds, options).unwrap();
                         (t.elapsed().as_secs_f64(), s)
                     })
                     .min_by(|a, b| a.0.total_cmp(&b.0))

@@ -4,44 +4,12 @@
 //! Keyed by discretisation and tip mass ratio; weighed by bytes; concurrent requests for the
 //! same key assemble once (moka coalesces the initialisation).
 
-use std::sync::Arc;
-use std::time::Instant;
-
 use moka::sync::Cache;
+use std::sync::Arc;
 
-use crate::basis::{Basis, Discretization};
+use crate::basis::Discretization;
 use crate::error::ModelError;
 use crate::solve::Solver;
-
-/// Everything needed to solve one discretisation at any speed: its basis (for mode shapes)
-/// and its prepared solver (dense reduced matrices or banded factors) for the key's `μ`.
-pub struct Prepared {
-    /// The basis.
-    pub basis: Box<dyn Basis>,
-    /// The solver, prepared for the key's tip mass ratio.
-    pub system: Solver,
-    /// Seconds spent assembling and reducing.
-    pub build_seconds: f64,
-}
-
-impl Prepared {
-    /// Builds, assembles and reduces a discretisation for tip mass ratio `μ`.
-    pub fn build(discretization: &Discretization, tip_mass_ratio: f64) -> Result<Self, ModelError> {
-        let start = Instant::now();
-        let basis = discretization.build()?;
-        let system = Solver::prepare(basis.as_ref(), tip_mass_ratio)?;
-        Ok(Self {
-            basis,
-            system,
-            build_seconds: start.elapsed().as_secs_f64(),
-        })
-    }
-
-    /// Approximate size in bytes.
-    pub fn size_bytes(&self) -> usize {
-        self.system.size_bytes() + 64 * self.basis.integration_points().len()
-    }
-}
 
 /// Cache key: the discretisation and the bits of `μ` (exact, so a hit is bit-identical).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -74,7 +42,7 @@ impl CacheOutcome {
 /// The bounded model cache.
 #[derive(Clone)]
 pub struct ModelCache {
-    inner: Cache<CacheKey, Arc<Prepared>>,
+    inner: Cache<CacheKey, Arc<Solver>>,
     capacity_bytes: u64,
 }
 
@@ -83,7 +51,7 @@ impl ModelCache {
     pub fn new(capacity_bytes: u64) -> Self {
         let inner = Cache::builder()
             .max_capacity(capacity_bytes)
-            .weigher(|_key, value: &Arc<Prepared>| {
+            .weigher(|_key, value: &Arc<Solver>| {
                 u32::try_from(value.size_bytes()).unwrap_or(u32::MAX)
             })
             .build();
@@ -93,24 +61,24 @@ impl ModelCache {
         }
     }
 
-    /// The prepared system for a key, building it on a miss.
+    /// The prepared solver (owning its basis) for a key, building it on a miss.
     pub fn get_or_build(
         &self,
         discretization: &Discretization,
         tip_mass_ratio: f64,
-    ) -> Result<(Arc<Prepared>, CacheOutcome), ModelError> {
+    ) -> Result<(Arc<Solver>, CacheOutcome), ModelError> {
         let key = CacheKey {
             discretization: *discretization,
             tip_mass_ratio_bits: tip_mass_ratio.to_bits(),
         };
         if self.capacity_bytes == 0 {
-            let prepared = Arc::new(Prepared::build(discretization, tip_mass_ratio)?);
-            return Ok((prepared, CacheOutcome::Miss));
+            let solver = Arc::new(Solver::build(discretization, tip_mass_ratio)?);
+            return Ok((solver, CacheOutcome::Miss));
         }
         let entry = self
             .inner
             .entry(key)
-            .or_try_insert_with(|| Prepared::build(discretization, tip_mass_ratio).map(Arc::new))
+            .or_try_insert_with(|| Solver::build(discretization, tip_mass_ratio).map(Arc::new))
             .map_err(|err: Arc<ModelError>| (*err).clone())?;
         let outcome = if entry.is_fresh() {
             CacheOutcome::Miss

@@ -20,7 +20,9 @@ pub mod quadrature;
 pub mod reference;
 pub mod shooting;
 pub mod solve;
+pub mod study;
 pub mod transient;
+pub mod units;
 
 pub use basis::Discretization;
 pub use error::ModelError;

@@ -8,11 +8,11 @@ use std::time::Duration;
 
 use axum::serve::Listener;
 use clap::{Parser, Subcommand, ValueEnum};
-use spinmodes::api::compute::{render_text, solve_study};
-use spinmodes::api::error::parse_json;
+use spinmodes::api::json_body::parse_json;
 use spinmodes::api::limits::Limits;
-use spinmodes::api::request::FrequencyRequest;
-use spinmodes::api::{AppState, app};
+use spinmodes::api::requests::{StudyRequest, frequencies};
+use spinmodes::api::response::FrequencyResponse;
+use spinmodes::api::{AppState, CorsPolicy, app};
 use spinmodes::cache::ModelCache;
 
 /// mimalloc instead of the system allocator: a request allocates and frees many small buffers
@@ -84,6 +84,10 @@ struct ServeArgs {
     /// Heavy requests that may wait for a slot before 503.
     #[arg(long, env = "SPINMODES_MAX_QUEUED_HEAVY", default_value_t = Limits::default().max_queued_heavy)]
     max_queued_heavy: usize,
+    /// Origins browsers may call from (CORS): `*` any, `none` none, or a comma-separated list
+    /// such as `https://a.example,https://b.example`.
+    #[arg(long, env = "SPINMODES_CORS_ORIGINS", default_value = "*")]
+    cors_origins: CorsPolicy,
 }
 
 impl ServeArgs {
@@ -135,9 +139,12 @@ fn solve(args: SolveArgs) -> ExitCode {
         body = b"{}".to_vec();
     }
     let limits = Limits::default();
-    let result = parse_json::<FrequencyRequest>(&body)
-        .and_then(|request| request.validate(&limits))
-        .and_then(|study| solve_study(&study, &ModelCache::new(0)));
+    let result = parse_json::<StudyRequest>(&body)
+        .and_then(|request| frequencies::study(&request, &limits))
+        .and_then(|study| {
+            let solved = spinmodes::study::solve(&study, &ModelCache::new(0))?;
+            Ok(FrequencyResponse::new(&study, solved))
+        });
     match result {
         Ok(response) => {
             if args.json {
@@ -202,7 +209,7 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let state = AppState::new(args.cache_bytes, args.limits());
+    let state = AppState::new(args.cache_bytes, args.limits()).with_cors(args.cors_origins.clone());
     let (stop, stopped) = tokio::sync::watch::channel(false);
     let mut queues = Vec::with_capacity(threads);
     let mut handles = Vec::with_capacity(threads);
@@ -343,4 +350,79 @@ async fn shutdown_signal() {
         () = interrupt => tracing::info!("SIGINT: shutting down"),
         () = terminate => tracing::info!("SIGTERM: shutting down"),
     }
+}
+
+/// The response as a plain-text report (`spinmodes solve`): per method, one line per speed with
+/// `γ` and each mode's `ω̄`; for a physical beam also `Ω` (rad/s and rpm) and each mode's `ω`
+/// (rad/s) and `f` (Hz).
+fn render_text(response: &FrequencyResponse) -> String {
+    use std::fmt::Write;
+    let p = &response.parameters;
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "spinmodes: {} bending, ν = {:.6}, δ = {}, μ = {}",
+        p.bending, p.nu, p.hub_ratio, p.tip_mass_ratio
+    );
+    if let Some(t) = p.time_scale {
+        let _ = write!(out, ", T = {t:.6} s");
+    }
+    if let Some(n) = p.gradient_index {
+        let _ = write!(out, ", N = {n}");
+    }
+    out.push('\n');
+    let physical = p.time_scale.is_some();
+    for table in &response.tables {
+        let _ = writeln!(
+            out,
+            "\n{} {} ({} DOFs)",
+            table.method, table.discretization, table.dofs
+        );
+        let modes = table.rows.first().map_or(0, |r| r.frequencies.len());
+        let _ = write!(out, "{:>10}", "γ");
+        if physical {
+            let _ = write!(out, "{:>12}{:>12}", "Ω rad/s", "rpm");
+        }
+        for m in 1..=modes {
+            let _ = write!(out, "{:>14}", format!("ω̄{m}"));
+            if physical {
+                let _ = write!(
+                    out,
+                    "{:>14}{:>14}",
+                    format!("ω{m} rad/s"),
+                    format!("f{m} Hz")
+                );
+            }
+        }
+        out.push('\n');
+        for row in &table.rows {
+            let _ = write!(out, "{:>10.4}", row.speed_ratio);
+            if let (Some(w), Some(r)) = (row.angular_speed, row.rpm) {
+                let _ = write!(out, "{w:>12.4}{r:>12.3}");
+            }
+            for (m, (f, l)) in row.frequencies.iter().zip(&row.eigenvalues).enumerate() {
+                match f {
+                    Some(f) => {
+                        let _ = write!(out, "{f:>14.6}");
+                    }
+                    None => {
+                        let _ = write!(out, "{:>14}", format!("unstable λ={l:.3e}"));
+                    }
+                }
+                if physical {
+                    let pick = |v: &Option<Vec<Option<f64>>>| v.as_ref().and_then(|v| v[m]);
+                    match (pick(&row.frequencies_rad_s), pick(&row.frequencies_hz)) {
+                        (Some(w), Some(hz)) => {
+                            let _ = write!(out, "{w:>14.6}{hz:>14.6}");
+                        }
+                        _ => {
+                            let _ = write!(out, "{:>14}{:>14}", "-", "-");
+                        }
+                    }
+                }
+            }
+            out.push('\n');
+        }
+    }
+    out
 }

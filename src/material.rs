@@ -24,6 +24,9 @@ pub struct GradedMaterial {
     pub gradient_index: f64,
 }
 
+/// The paper's gradient index for Table 1 (`docs/model.md` §4).
+pub const PAPER_GRADIENT_INDEX: f64 = 0.5;
+
 /// The paper's ceramic: `E_h = 151 GPa`, `ρ_h = 3000 kg/m³` (paper section 3.1).
 pub const PAPER_CERAMIC: Constituent = Constituent {
     youngs_modulus: 1.51e11,

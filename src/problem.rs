@@ -88,6 +88,9 @@ pub struct Beam {
     pub tip_mass: f64,
 }
 
+/// The paper's speed ratios, Table 1 (`docs/model.md` §4).
+pub const PAPER_SPEED_RATIOS: [f64; 7] = [1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 20.0];
+
 /// The paper's beam: `L = 5 m`, `b = h = 0.02 m`, no hub, no tip mass (paper section 3.1).
 pub const PAPER_BEAM: Beam = Beam {
     length: 5.0,

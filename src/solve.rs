@@ -489,53 +489,109 @@ struct LinearFamily<'a> {
     stiffening: &'a [f64],
 }
 
-/// The solver a discretisation is prepared for: the dense reduced path for small or full
-/// (AMM) bases, the banded factored path of `MODEL.md` §7 for fine FEM and PIM meshes.
+/// The path a prepared discretisation is solved by: the dense reduced path for small or full
+/// (AMM) bases, the banded factored path of `docs/model.md` §7 for fine FEM and PIM meshes.
 /// The choice depends only on the DOF count and the basis's bandwidth, never on the method.
 #[derive(Debug, Clone)]
-pub enum Solver {
+pub enum SolverPath {
     /// Dense Cholesky-reduced matrices (the whole spectrum per speed).
     Dense(ModalSystem),
     /// Banded factor, Lanczos and Sturm check (the lowest modes per speed).
     Banded(banded::BandedSystem),
 }
 
+/// A discretisation prepared to be solved at any speed: it owns its basis (for mode shapes)
+/// and the reduced or factored matrices for one tip mass ratio `μ`, so that no caller has to
+/// pair a system with the basis it came from.
+pub struct Solver {
+    basis: Box<dyn Basis>,
+    path: SolverPath,
+    /// A banded system asked for more than a quarter of its spectrum is solved densely; the
+    /// dense reduction is built on the first such request and kept.
+    dense_fallback: std::sync::OnceLock<Result<ModalSystem, ModelError>>,
+    build_seconds: f64,
+}
+
+impl std::fmt::Debug for Solver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Solver")
+            .field("dofs", &self.dofs())
+            .field("path", &self.path())
+            .finish_non_exhaustive()
+    }
+}
+
 impl Solver {
     /// Prepares `basis` for tip mass ratio `μ`, banded where [`uses_banded_path`] says.
-    pub fn prepare(basis: &dyn Basis, tip_mass_ratio: f64) -> Result<Self, ModelError> {
+    pub fn prepare(basis: Box<dyn Basis>, tip_mass_ratio: f64) -> Result<Self, ModelError> {
+        let start = std::time::Instant::now();
         let n = basis.dofs();
-        if n > BANDED_MIN_DOFS && uses_banded_path(n, banded::band_width(basis)) {
-            return Ok(Self::Banded(banded::BandedSystem::new(
-                basis,
-                tip_mass_ratio,
-            )?));
-        }
-        let assembled = crate::assemble::assemble(basis);
-        Ok(Self::Dense(ModalSystem::new(&assembled, tip_mass_ratio)?))
+        let path = if n > BANDED_MIN_DOFS && uses_banded_path(n, banded::band_width(basis.as_ref()))
+        {
+            SolverPath::Banded(banded::BandedSystem::new(basis.as_ref(), tip_mass_ratio)?)
+        } else {
+            let assembled = crate::assemble::assemble(basis.as_ref());
+            SolverPath::Dense(ModalSystem::new(&assembled, tip_mass_ratio)?)
+        };
+        Ok(Self {
+            basis,
+            path,
+            dense_fallback: std::sync::OnceLock::new(),
+            build_seconds: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Builds the discretisation's basis and prepares it for `μ`.
+    pub fn build(
+        discretization: &crate::basis::Discretization,
+        tip_mass_ratio: f64,
+    ) -> Result<Self, ModelError> {
+        Self::prepare(discretization.build()?, tip_mass_ratio)
+    }
+
+    /// The basis the system was assembled from.
+    pub fn basis(&self) -> &dyn Basis {
+        self.basis.as_ref()
+    }
+
+    /// The dense or banded system.
+    pub fn system(&self) -> &SolverPath {
+        &self.path
+    }
+
+    /// Seconds spent assembling and reducing (or factoring).
+    pub fn build_seconds(&self) -> f64 {
+        self.build_seconds
     }
 
     /// Number of DOFs.
     pub fn dofs(&self) -> usize {
-        match self {
-            Self::Dense(s) => s.dofs(),
-            Self::Banded(s) => s.dofs(),
+        match &self.path {
+            SolverPath::Dense(s) => s.dofs(),
+            SolverPath::Banded(s) => s.dofs(),
         }
     }
 
     /// `"dense"` or `"banded"`.
     pub fn path(&self) -> &'static str {
-        match self {
-            Self::Dense(_) => "dense",
-            Self::Banded(_) => "banded",
+        match &self.path {
+            SolverPath::Dense(_) => "dense",
+            SolverPath::Banded(_) => "banded",
         }
     }
 
-    /// Approximate heap size in bytes (for the cache's weigher).
+    /// Approximate heap size in bytes (for the cache's weigher): the matrices and the basis's
+    /// integration points (a dense fallback, once built, counts too).
     pub fn size_bytes(&self) -> usize {
-        match self {
-            Self::Dense(s) => s.size_bytes(),
-            Self::Banded(s) => s.size_bytes(),
-        }
+        let matrices = match &self.path {
+            SolverPath::Dense(s) => s.size_bytes(),
+            SolverPath::Banded(s) => s.size_bytes(),
+        };
+        let fallback = match self.dense_fallback.get() {
+            Some(Ok(s)) => s.size_bytes(),
+            _ => 0,
+        };
+        matrices + fallback + 64 * self.basis.integration_points().len()
     }
 
     /// The lowest modes at each speed ratio (contract of [`ModalSystem::solve`]). A banded
@@ -545,29 +601,30 @@ impl Solver {
         problem: &Problem,
         speed_ratios: &[f64],
         options: SolveOptions,
-        basis: &dyn Basis,
     ) -> Result<Vec<SpeedSolution>, ModelError> {
-        match self {
-            Self::Dense(s) => s.solve(problem, speed_ratios, options, basis),
+        let basis = self.basis.as_ref();
+        match &self.path {
+            SolverPath::Dense(s) => s.solve(problem, speed_ratios, options, basis),
             // Shift-invert Lanczos serves the low end of the spectrum; asked for more than a
             // quarter of it (only possible below 200 DOFs, as k ≤ 50), the dense path is both
             // cheap and the right tool.
-            Self::Banded(s) if 4 * (options.num_frequencies + 1) > s.dofs() => {
-                let assembled = crate::assemble::assemble(basis);
-                ModalSystem::new(&assembled, s.tip_mass_ratio())?.solve(
-                    problem,
-                    speed_ratios,
-                    options,
-                    basis,
-                )
+            SolverPath::Banded(s) if 4 * (options.num_frequencies + 1) > s.dofs() => {
+                let dense = self.dense_fallback.get_or_init(|| {
+                    let assembled = crate::assemble::assemble(basis);
+                    ModalSystem::new(&assembled, s.tip_mass_ratio())
+                });
+                match dense {
+                    Ok(dense) => dense.solve(problem, speed_ratios, options, basis),
+                    Err(err) => Err(err.clone()),
+                }
             }
-            Self::Banded(s) => s.solve(problem, speed_ratios, options, basis),
+            SolverPath::Banded(s) => s.solve(problem, speed_ratios, options, basis),
         }
     }
 }
 
-/// One system of [`solve_all`]: the prepared solver, its basis and what to compute.
-pub type Job<'a> = (&'a Solver, &'a dyn Basis, SolveOptions);
+/// One system of [`solve_all`]: the prepared solver and what to compute.
+pub type Job<'a> = (&'a Solver, SolveOptions);
 
 /// [`Solver::solve`] for each of `jobs`, all for the same problem and speed ratios. The
 /// answers are exactly those of one `solve` per job (every matrix gets the same arithmetic in
@@ -581,18 +638,16 @@ pub fn solve_all(
     // Per job, once: the system and (size, k) if it may share a batch.
     let pairable: Vec<Option<(&ModalSystem, usize, usize)>> = jobs
         .iter()
-        .map(|job| match *job {
-            (Solver::Dense(system), _, options) if options.mode_shape_stations == 0 => {
-                check_request(
-                    problem,
-                    system.tip_mass_ratio,
-                    system.dofs(),
-                    options.num_frequencies,
-                    speed_ratios,
-                )
-                .ok()
-                .map(|()| (system, system.dofs(), options.num_frequencies))
-            }
+        .map(|&(solver, options)| match &solver.path {
+            SolverPath::Dense(system) if options.mode_shape_stations == 0 => check_request(
+                problem,
+                system.tip_mass_ratio,
+                system.dofs(),
+                options.num_frequencies,
+                speed_ratios,
+            )
+            .ok()
+            .map(|()| (system, system.dofs(), options.num_frequencies)),
             _ => None,
         })
         .collect();
@@ -622,8 +677,8 @@ pub fn solve_all(
                 }
             },
             None => {
-                let (solver, basis, options) = jobs[i];
-                out[i] = Some(solver.solve(problem, speed_ratios, options, basis));
+                let (solver, options) = jobs[i];
+                out[i] = Some(solver.solve(problem, speed_ratios, options));
             }
         }
     }
@@ -638,7 +693,5 @@ pub fn natural_frequencies(
     speed_ratios: &[f64],
     options: SolveOptions,
 ) -> Result<Vec<SpeedSolution>, ModelError> {
-    let basis = discretization.build()?;
-    let solver = Solver::prepare(basis.as_ref(), problem.tip_mass_ratio)?;
-    solver.solve(problem, speed_ratios, options, basis.as_ref())
+    Solver::build(discretization, problem.tip_mass_ratio)?.solve(problem, speed_ratios, options)
 }

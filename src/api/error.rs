@@ -1,18 +1,12 @@
 //! The service's one error type and its HTTP face: RFC 9457 `application/problem+json` with
-//! the offending field's JSON pointer; and the JSON body extractor that reports parse failures
-//! in that format (400 malformed, 415 wrong content type, 413 too large, 422 wrong types).
+//! the offending field's JSON pointer.
 
-use axum::body::Bytes;
-use axum::extract::{FromRequest, Request};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use serde::de::DeserializeOwned;
 
-use std::time::Duration;
-
-use crate::api::AppState;
 use crate::error::ModelError;
+use crate::study::{StudyError, StudyPart};
 
 /// Media type of every error body.
 pub const PROBLEM_JSON: &str = "application/problem+json";
@@ -114,6 +108,18 @@ impl ApiError {
     }
 }
 
+impl From<StudyError> for ApiError {
+    /// A study's failure, pointed at the part of the request it came from.
+    fn from(e: StudyError) -> Self {
+        let pointer = match e.part {
+            StudyPart::Method(i) => format!("/methods/{i}"),
+            StudyPart::Reference => "/reference".to_string(),
+            StudyPart::Coupling => "/coupling".to_string(),
+        };
+        Self::from_model(e.error, &pointer)
+    }
+}
+
 /// Appends a library field name to a request pointer unless the pointer already ends with it.
 fn pointer_for(field: &str, base: &str) -> String {
     let tail = field.replace('.', "/");
@@ -139,199 +145,4 @@ impl IntoResponse for ApiError {
         }
         response
     }
-}
-
-/// A JSON request body, parsed with the path of any failing field.
-pub struct JsonBody<T>(pub T);
-
-impl<T> FromRequest<AppState> for JsonBody<T>
-where
-    T: DeserializeOwned,
-{
-    type Rejection = ApiError;
-
-    async fn from_request(req: Request, state: &AppState) -> Result<Self, Self::Rejection> {
-        let content_type = req
-            .headers()
-            .get(header::CONTENT_TYPE)
-            .and_then(|v| v.to_str().ok())
-            .map(|v| {
-                v.split(';')
-                    .next()
-                    .unwrap_or("")
-                    .trim()
-                    .to_ascii_lowercase()
-            });
-        match content_type.as_deref() {
-            Some("application/json") => {}
-            Some(ct) if ct.starts_with("application/") && ct.ends_with("+json") => {}
-            other => {
-                return Err(ApiError::new(
-                    StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                    "unsupported-media-type",
-                    format!(
-                        "the request body must be application/json, got {}",
-                        other.unwrap_or("no content-type")
-                    ),
-                ));
-            }
-        }
-        let body_timeout = Duration::from_secs_f64(state.limits.body_timeout_seconds.max(0.001));
-        let read = tokio::time::timeout(body_timeout, Bytes::from_request(req, state))
-            .await
-            .map_err(|_| {
-                ApiError::new(
-                    StatusCode::REQUEST_TIMEOUT,
-                    "body-timeout",
-                    format!(
-                        "the request body did not arrive within {} s",
-                        state.limits.body_timeout_seconds
-                    ),
-                )
-            })?;
-        let bytes = read.map_err(|rejection| {
-            if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                ApiError::new(
-                    StatusCode::PAYLOAD_TOO_LARGE,
-                    "body-too-large",
-                    "the request body exceeds the size limit (see /v1/methods, limits.max_body_bytes)",
-                )
-            } else {
-                ApiError::new(
-                    StatusCode::BAD_REQUEST,
-                    "unreadable-body",
-                    format!("the request body could not be read: {rejection}"),
-                )
-            }
-        })?;
-        parse_json(&bytes).map(JsonBody)
-    }
-}
-
-/// Parses a request document: syntax errors are 400, type and value errors 422 with the path.
-pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
-    if std::str::from_utf8(bytes).is_err() {
-        return Err(ApiError::new(
-            StatusCode::BAD_REQUEST,
-            "malformed-json",
-            "the request body is not valid UTF-8",
-        ));
-    }
-    // Any JSON parses as a Value, so a failure here is a syntax error (or nesting past
-    // serde_json's recursion limit). serde's derived structs also accept arrays, read
-    // positionally; a request is objects, so that is checked on the Value.
-    let value = serde_json::from_slice::<serde_json::Value>(bytes).map_err(|err| {
-        ApiError::new(
-            StatusCode::BAD_REQUEST,
-            "malformed-json",
-            format!(
-                "the request body is not valid JSON: {} ({})",
-                strip_position(&err.to_string()),
-                position(&err)
-            ),
-        )
-    })?;
-    check_objects(&value)?;
-    let deserializer = &mut serde_json::Deserializer::from_slice(bytes);
-    let value = serde_path_to_error::deserialize(deserializer).map_err(|err| {
-        let pointer = json_pointer(err.path());
-        let inner = err.into_inner();
-        let message = strip_position(&inner.to_string());
-        match inner.classify() {
-            // serde_path_to_error's path already ends with an unknown field's name.
-            serde_json::error::Category::Data => ApiError::invalid(pointer, message),
-            _ => ApiError::new(
-                StatusCode::BAD_REQUEST,
-                "malformed-json",
-                format!(
-                    "the request body is not valid JSON: {message} ({})",
-                    position(&inner)
-                ),
-            ),
-        }
-    })?;
-    Ok(value)
-}
-
-/// Where the request schema has an object, an object must stand (JSON pointers of the
-/// object-valued fields of every request body).
-fn check_objects(value: &serde_json::Value) -> Result<(), ApiError> {
-    fn require_object(value: Option<&serde_json::Value>, pointer: &str) -> Result<(), ApiError> {
-        match value {
-            None | Some(serde_json::Value::Object(_)) => Ok(()),
-            Some(other) => Err(ApiError::invalid(
-                pointer,
-                format!("must be a JSON object, got {}", json_kind(other)),
-            )),
-        }
-    }
-    require_object(Some(value), "")?;
-    for pointer in [
-        "/beam",
-        "/material",
-        "/material/ceramic",
-        "/material/metal",
-        "/dimensionless",
-        "/spin_up",
-        "/speed_range",
-    ] {
-        // `Value::pointer` would allocate two strings per token to unescape it; these
-        // pointers need no unescaping.
-        let mut at = Some(value);
-        for token in pointer.split('/').skip(1) {
-            at = at.and_then(|v| v.get(token));
-        }
-        require_object(at, pointer)?;
-    }
-    if let Some(serde_json::Value::Array(methods)) = value.get("methods") {
-        for (i, m) in methods.iter().enumerate() {
-            require_object(Some(m), &format!("/methods/{i}"))?;
-        }
-    }
-    Ok(())
-}
-
-fn json_kind(value: &serde_json::Value) -> &'static str {
-    match value {
-        serde_json::Value::Null => "null",
-        serde_json::Value::Bool(_) => "a boolean",
-        serde_json::Value::Number(_) => "a number",
-        serde_json::Value::String(_) => "a string",
-        serde_json::Value::Array(_) => "an array",
-        serde_json::Value::Object(_) => "an object",
-    }
-}
-
-fn position(err: &serde_json::Error) -> String {
-    format!("line {}, column {}", err.line(), err.column())
-}
-
-/// serde_json appends " at line L column C"; the pointer says where instead.
-fn strip_position(message: &str) -> String {
-    match message.rfind(" at line ") {
-        Some(i) => message[..i].to_string(),
-        None => message.to_string(),
-    }
-}
-
-/// RFC 6901 escaping of one reference token.
-fn escape_pointer(token: &str) -> String {
-    token.replace('~', "~0").replace('/', "~1")
-}
-
-/// serde_path_to_error's path as an RFC 6901 JSON pointer.
-fn json_pointer(path: &serde_path_to_error::Path) -> String {
-    use serde_path_to_error::Segment;
-    let mut pointer = String::new();
-    for segment in path.iter() {
-        match segment {
-            Segment::Seq { index } => pointer.push_str(&format!("/{index}")),
-            Segment::Map { key } => {
-                pointer.push('/');
-                pointer.push_str(&escape_pointer(key));
-            }
-            Segment::Enum { .. } | Segment::Unknown => {}
-        }
-    }
-    pointer
 }

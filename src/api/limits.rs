@@ -1,6 +1,6 @@
-//! Published limits on what one request may ask for (sizes, counts, work, time). Every limit is
-//! in `openapi.yaml` and served by `GET /v1/methods`; the server enforces them with 413, 422
-//! or 503.
+//! Published limits on what one request may ask for (sizes, counts, work, time): this struct is
+//! the one list. `GET /v1/methods` serves it as it is, and a test holds `openapi.yaml`'s
+//! `maximum`s and the README's table to it; the server enforces each with 413, 422 or 503.
 
 use serde::Serialize;
 
@@ -38,6 +38,28 @@ pub struct Limits {
     pub max_work: f64,
     /// Most mode-shape values in one answer, `speeds × methods × modes × stations`.
     pub max_mode_shape_values: usize,
+    /// Most speeds in one `/v1/mode-shapes` request.
+    pub max_mode_shape_speeds: usize,
+    /// Most frequencies a converged reference gives.
+    pub max_reference_frequencies: usize,
+    /// Most excitation orders on a Campbell diagram.
+    pub max_excitation_orders: usize,
+    /// Most transverse DOFs per method for the coupled models (dense solves of twice the
+    /// size; gyroscopic: an SVD of four times).
+    pub max_coupled_dofs: usize,
+    /// Most transverse DOFs per method in a transient (a dense LU of up to twice that per
+    /// step).
+    pub max_transient_dofs: usize,
+    /// Most samples per transient history.
+    pub max_samples: usize,
+    /// Smallest transient integration step, seconds.
+    pub min_step: f64,
+    /// Most integration steps per transient history.
+    pub max_steps: usize,
+    /// Longest simulated time and ramp time, seconds.
+    pub max_duration: f64,
+    /// Largest transient final speed, rad/s.
+    pub max_final_speed: f64,
     /// Most speeds for which a converged reference is computed.
     pub max_reference_speeds: usize,
     /// Most gradient indices in one sweep.
@@ -71,6 +93,16 @@ impl Default for Limits {
             max_mode_shape_stations: 1001,
             max_work: 2e9,
             max_mode_shape_values: 2_000_000,
+            max_mode_shape_speeds: 10,
+            max_reference_frequencies: 20,
+            max_excitation_orders: 10,
+            max_coupled_dofs: 200,
+            max_transient_dofs: 100,
+            max_samples: 10_001,
+            min_step: 1e-4,
+            max_steps: 200_000,
+            max_duration: 600.0,
+            max_final_speed: 1000.0,
             max_reference_speeds: 50,
             max_gradient_indices: 50,
             request_timeout_seconds: 30.0,

@@ -8,6 +8,10 @@
 
 use serde::Serialize;
 
+use crate::basis::Discretization;
+use crate::study::{MethodTable, ModalRow, Solved, Study, mode_type};
+use crate::units::TimeScale;
+
 /// The whole answer.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct FrequencyResponse {
@@ -95,6 +99,108 @@ impl FrequencyResponse {
                 160 + 24 * (3 + 4 * row.eigenvalues.len() + shapes)
             })
             .sum::<usize>()
+    }
+}
+
+impl FrequencyResponse {
+    /// The answer for a solved study, every number in every unit the study has.
+    pub fn new(study: &Study, solved: Solved) -> Self {
+        let t = study.time_scale;
+        let p = &study.problem;
+        let rows = |rows: Vec<ModalRow>| rows.into_iter().map(|r| Row::new(r, t)).collect();
+        let tables = solved
+            .tables
+            .into_iter()
+            .map(|table: MethodTable| Table {
+                method: table.discretization.method(),
+                discretization: discretization_json(&table.discretization),
+                dofs: table.dofs,
+                num_frequencies: table.num_frequencies,
+                cache: table.cache.map_or("miss", |c| c.as_str()),
+                rows: rows(table.rows),
+            })
+            .collect();
+        let reference = solved.reference.map(|r| ReferenceTable {
+            how: "refinement",
+            nodes: r.nodes,
+            converged: r.converged,
+            last_change: r.last_change,
+            tolerance: r.tolerance,
+            rows: rows(r.rows),
+        });
+        Self {
+            parameters: Parameters {
+                nu: p.nu,
+                time_scale: t.map(TimeScale::seconds),
+                hub_ratio: p.hub_ratio,
+                tip_mass_ratio: p.tip_mass_ratio,
+                bending: p.bending.as_str(),
+                gradient_index: study.gradient_index,
+                coupling: study.coupling.as_str(),
+            },
+            units: Units::default(),
+            mode_shape_stations: (study.mode_shape_stations > 0)
+                .then(|| crate::solve::stations(study.mode_shape_stations)),
+            tables,
+            reference,
+        }
+    }
+}
+
+/// The `discretization` object of a table: the method's parameters.
+pub fn discretization_json(d: &Discretization) -> serde_json::Value {
+    use serde_json::json;
+    match *d {
+        Discretization::Amm { modes } => json!({ "modes": modes }),
+        Discretization::Fem { elements } => json!({ "elements": elements }),
+        Discretization::Pim {
+            nodes,
+            support_nodes,
+            gauss_points,
+        } => {
+            json!({ "nodes": nodes, "support_nodes": support_nodes, "gauss_points": gauss_points })
+        }
+    }
+}
+
+impl Row {
+    /// One speed's row in every unit: `γ` and, for a physical study, the speed as given and
+    /// its conversions, `ω̄` and `ω`, `f` by [`TimeScale`].
+    pub fn new(row: ModalRow, t: Option<TimeScale>) -> Self {
+        let frequencies = row.frequencies();
+        let physical = |convert: fn(TimeScale, f64) -> f64| {
+            t.map(|t| {
+                frequencies
+                    .iter()
+                    .map(|f| f.map(|f| convert(t, f)))
+                    .collect::<Vec<_>>()
+            })
+        };
+        let unstable_modes: Vec<usize> = row
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| **l <= 0.0)
+            .map(|(i, _)| i)
+            .collect();
+        Self {
+            speed_ratio: row.speed.speed_ratio,
+            angular_speed: t.map(|t| row.speed.angular_speed(t)),
+            rpm: t.map(|t| row.speed.rpm(t)),
+            frequencies_rad_s: physical(TimeScale::rad_s),
+            frequencies_hz: physical(TimeScale::hz),
+            frequencies,
+            eigenvalues: row.eigenvalues,
+            stable: unstable_modes.is_empty(),
+            unstable_modes,
+            deviations: row.deviations,
+            mode_shapes: row.shapes,
+            mode_types: row
+                .axial_fractions
+                .as_ref()
+                .map(|a| a.iter().map(|&f| mode_type(f)).collect()),
+            axial_fractions: row.axial_fractions,
+        }
     }
 }
 

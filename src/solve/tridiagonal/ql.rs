@@ -60,12 +60,12 @@ impl<const L: usize> pulp::WithSimd for Ql<'_, L> {
 pub(super) fn widest_fitting<Op: pulp::WithSimd>(lanes: usize, op: Op) -> Op::Output {
     #[cfg(target_arch = "x86_64")]
     {
-        if lanes % 8 == 0
+        if lanes.is_multiple_of(8)
             && let Some(simd) = pulp::x86::V4::try_new()
         {
             return pulp::Simd::vectorize(simd, op);
         }
-        if lanes % 4 == 0
+        if lanes.is_multiple_of(4)
             && let Some(simd) = pulp::x86::V3::try_new()
         {
             return pulp::Simd::vectorize(simd, op);

@@ -1,9 +1,8 @@
 //! Campbell diagrams, gradient-index sweeps, mode shapes, CSV and the converged reference,
 //! through the real server.
 
-mod server;
+use crate::server::*;
 use serde_json::{Value, json};
-use server::*;
 
 /// Polylines with exactly `points` vertices (data series; the legend's samples have two).
 fn polylines_with(svg: &str, points: usize) -> usize {
@@ -30,7 +29,7 @@ async fn campbell_svg_has_a_series_per_method_and_mode_and_labelled_axes() {
     let s = Server::start().await;
     let body = json!({"speed_range": {"from": 0, "to": 10, "steps": 17}, "num_frequencies": 3,
                       "excitation_orders": [1, 2]});
-    let (status, ct, svg) = s.post_accept("/v1/campbell", "*/*", &body).await;
+    let (status, ct, svg) = s.post_accept("/v1/campbell", "image/svg+xml", &body).await;
     assert_eq!(status, 200, "{svg}");
     assert_eq!(ct, "image/svg+xml");
     // AMM (4 modes) + FEM + PIM, 3 modes each, 17 speeds each.

@@ -1,7 +1,6 @@
 //! Identities and qualitative facts of the three discretisations (`MODEL.md` §3–5, §7).
 
-mod common;
-use common::*;
+use crate::common::*;
 use faer::{Mat, Side};
 use spinmodes::assemble::assemble;
 use spinmodes::basis::ShapeValues;
@@ -447,11 +446,10 @@ fn systems_solved_side_by_side_answer_exactly_as_alone() {
         fem(12),
         Discretization::Fem { elements: 10 },
     ];
-    let bases: Vec<_> = discretizations.iter().map(|d| d.build().unwrap()).collect();
     let problem = spinmodes::Problem::new(1.7, 0.3, 0.2, Bending::Chordwise).unwrap();
-    let solvers: Vec<_> = bases
+    let solvers: Vec<_> = discretizations
         .iter()
-        .map(|b| spinmodes::Solver::prepare(b.as_ref(), problem.tip_mass_ratio).unwrap())
+        .map(|d| spinmodes::Solver::build(d, problem.tip_mass_ratio).unwrap())
         .collect();
     for count in [1, 2, 3, 5, 8, 9, 17] {
         let speeds: Vec<f64> = (0..count).map(|i| 0.37 + 1.3 * i as f64).collect();
@@ -460,14 +458,12 @@ fn systems_solved_side_by_side_answer_exactly_as_alone() {
             mode_shape_stations: if i == 4 { 3 } else { 0 },
         };
         let jobs: Vec<spinmodes::solve::Job<'_>> = (0..solvers.len())
-            .map(|i| (&solvers[i], bases[i].as_ref(), options(i)))
+            .map(|i| (&solvers[i], options(i)))
             .collect();
         let together = spinmodes::solve::solve_all(&jobs, &problem, &speeds);
         assert_eq!(together.len(), jobs.len());
         for (i, result) in together.into_iter().enumerate() {
-            let alone = solvers[i]
-                .solve(&problem, &speeds, options(i), bases[i].as_ref())
-                .unwrap();
+            let alone = solvers[i].solve(&problem, &speeds, options(i)).unwrap();
             let result = result.unwrap();
             assert_eq!(result.len(), count);
             for (a, b) in result.iter().zip(&alone) {

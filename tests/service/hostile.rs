@@ -1,8 +1,7 @@
 //! Hostile input: each gets a 4xx problem+json and the server stays healthy.
 
-mod server;
+use crate::server::*;
 use serde_json::json;
-use server::*;
 use spinmodes::api::AppState;
 use spinmodes::api::limits::Limits;
 use std::time::Duration;

@@ -127,8 +127,8 @@ proptest! {
         prop_assert_eq!(outcome, CacheOutcome::Miss);
         let (second, outcome) = cache.get_or_build(&d, p.tip_mass_ratio).unwrap();
         prop_assert_eq!(outcome, CacheOutcome::Hit);
-        let solve = |prepared: &spinmodes::cache::Prepared| {
-            prepared.system.solve(&p, &speeds, options(&d), prepared.basis.as_ref()).unwrap()
+        let solve = |solver: &spinmodes::Solver| {
+            solver.solve(&p, &speeds, options(&d)).unwrap()
         };
         let (a, b) = (solve(&first), solve(&second));
         let uncached = natural_frequencies(&d, &p, &speeds, options(&d)).unwrap();

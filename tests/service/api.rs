@@ -1,9 +1,8 @@
 //! The service end to end: the real server on 127.0.0.1:0, an HTTP client, responses validated
 //! against `openapi.yaml`.
 
-mod server;
+use crate::server::*;
 use serde_json::{Value, json};
-use server::*;
 
 #[tokio::test]
 async fn default_request_reproduces_the_papers_table_1() {

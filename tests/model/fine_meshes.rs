@@ -5,8 +5,7 @@
 //! solver must hold the lowest five within 1e-8 wherever the discretisation error itself is
 //! below that, all the way up; and it must agree with the dense path where both apply.
 
-mod common;
-
+use crate::common;
 use spinmodes::api::limits::Limits;
 use spinmodes::solve::banded::BandedSystem;
 use spinmodes::{Bending, Discretization, ModalSystem, SolveOptions, Solver};
@@ -15,13 +14,12 @@ fn relative_errors(d: Discretization, bending: Bending) -> (usize, &'static str,
     let p = common::problem(1.0, 0.5, 0.5, bending);
     let gamma = 10.0;
     let exact = spinmodes::shooting::strong_form_eigenvalues(&p, gamma, 5);
-    let basis = d.build().unwrap();
-    let solver = Solver::prepare(basis.as_ref(), p.tip_mass_ratio).unwrap();
+    let solver = Solver::build(&d, p.tip_mass_ratio).unwrap();
     let options = SolveOptions {
         num_frequencies: 5,
         mode_shape_stations: 0,
     };
-    let solution = solver.solve(&p, &[gamma], options, basis.as_ref()).unwrap();
+    let solution = solver.solve(&p, &[gamma], options).unwrap();
     let worst = solution[0]
         .modes
         .iter()
@@ -147,10 +145,7 @@ fn banded_and_dense_paths_agree_where_both_apply() {
 
 #[test]
 fn fine_meshes_take_the_banded_path_and_small_ones_the_dense() {
-    let path = |d: Discretization| {
-        let basis = d.build().unwrap();
-        Solver::prepare(basis.as_ref(), 0.0).unwrap().path()
-    };
+    let path = |d: Discretization| Solver::build(&d, 0.0).unwrap().path();
     assert_eq!(path(Discretization::PAPER_FEM), "dense");
     assert_eq!(path(Discretization::PAPER_PIM), "dense");
     assert_eq!(path(Discretization::Amm { modes: 60 }), "dense");

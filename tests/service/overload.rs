@@ -1,9 +1,8 @@
 //! Heavy work is bounded: a flood of maximum-size requests queues or is refused with 503 and
 //! Retry-After, while small requests keep being answered.
 
-mod server;
+use crate::server::*;
 use serde_json::json;
-use server::*;
 use spinmodes::api::AppState;
 use spinmodes::api::limits::Limits;
 

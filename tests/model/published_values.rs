@@ -1,8 +1,7 @@
 //! Published values (`MODEL.md` §4–5): non-rotating cantilever, Wright et al.'s flapwise table,
 //! the paper's Table 1, a tip-mass table; and the strong-form reference against them.
 
-mod common;
-use common::*;
+use crate::common::*;
 use spinmodes::material::{GradedMaterial, PAPER_CERAMIC, PAPER_METAL};
 use spinmodes::{Bending, Discretization};
 

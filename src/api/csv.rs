@@ -1,0 +1,297 @@
+//! Every CSV answer, written with the `csv` crate (RFC 4180 quoting): one header line naming
+//! each column's unit in brackets, then one line per record. Numbers are the shortest plain
+//! decimal that reads back to the same `f64` ([`number`]); a missing value (an unstable mode's
+//! frequency) is an empty cell. Each form carries what its JSON carries.
+
+use crate::api::response::{FrequencyResponse, Row, Table};
+use crate::api::views::transient::TransientResponse;
+use crate::api::views::{CampbellResponse, ModeShapesResponse, SweepResponse};
+
+/// A number as the shortest decimal that round-trips: plain (`4.484364197432264`, `1`,
+/// `0.00025`) between 1e-5 and 1e15 in magnitude, scientific (`1.5e-7`, `2e20`) outside, where
+/// a plain decimal would run to dozens of zeros.
+pub fn number(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || (1e-5..1e15).contains(&magnitude) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn cell(x: Option<f64>) -> String {
+    x.map_or_else(String::new, number)
+}
+
+/// Writes records to a string; the `csv` writer on a `Vec` cannot fail but for I/O.
+struct Sheet(csv::Writer<Vec<u8>>);
+
+impl Sheet {
+    fn new() -> Self {
+        Self(csv::Writer::from_writer(Vec::new()))
+    }
+
+    fn record<I: IntoIterator<Item = S>, S: AsRef<[u8]>>(&mut self, fields: I) {
+        // Writing to memory cannot fail.
+        let _ = self.0.write_record(fields);
+    }
+
+    fn finish(self) -> String {
+        let bytes = self.0.into_inner().unwrap_or_default();
+        String::from_utf8(bytes).unwrap_or_default()
+    }
+}
+
+/// The columns of a frequency table: which optional groups the answer has.
+struct FrequencyColumns {
+    modes: usize,
+    physical: bool,
+    deviations: bool,
+    coupled: bool,
+}
+
+impl FrequencyColumns {
+    fn of(response: &FrequencyResponse) -> Self {
+        let rows = || response.tables.iter().flat_map(|t| &t.rows);
+        Self {
+            modes: response
+                .tables
+                .iter()
+                .map(|t| t.num_frequencies)
+                .max()
+                .unwrap_or(0),
+            physical: response.parameters.time_scale.is_some(),
+            deviations: response.reference.is_some(),
+            coupled: rows().any(|r| r.mode_types.is_some()),
+        }
+    }
+
+    fn header(&self) -> Vec<String> {
+        let mut h: Vec<String> = ["method", "discretization", "dofs", "speed_ratio [-]"]
+            .map(String::from)
+            .to_vec();
+        if self.physical {
+            h.push("angular_speed [rad/s]".into());
+            h.push("rpm [rev/min]".into());
+        }
+        let per_mode = |h: &mut Vec<String>, name: &str, unit: &str| {
+            h.extend((1..=self.modes).map(|m| format!("{name}_{m} [{unit}]")));
+        };
+        per_mode(&mut h, "omega_bar", "-");
+        if self.physical {
+            per_mode(&mut h, "omega", "rad/s");
+            per_mode(&mut h, "f", "Hz");
+        }
+        if self.deviations {
+            per_mode(&mut h, "deviation", "-");
+        }
+        if self.coupled {
+            per_mode(&mut h, "mode_type", "axial|bending");
+            per_mode(&mut h, "axial_fraction", "-");
+        }
+        h
+    }
+
+    fn row(&self, method: &str, discretization: &str, dofs: usize, row: &Row) -> Vec<String> {
+        let mut line = vec![
+            method.to_string(),
+            discretization.to_string(),
+            dofs.to_string(),
+            number(row.speed_ratio),
+        ];
+        if self.physical {
+            line.push(cell(row.angular_speed));
+            line.push(cell(row.rpm));
+        }
+        let per_mode = |line: &mut Vec<String>, values: Option<&Vec<Option<f64>>>| {
+            line.extend((0..self.modes).map(|m| cell(values.and_then(|v| v.get(m).copied()?))));
+        };
+        per_mode(&mut line, Some(&row.frequencies));
+        if self.physical {
+            per_mode(&mut line, row.frequencies_rad_s.as_ref());
+            per_mode(&mut line, row.frequencies_hz.as_ref());
+        }
+        if self.deviations {
+            per_mode(&mut line, row.deviations.as_ref());
+        }
+        if self.coupled {
+            let types = row.mode_types.as_deref().unwrap_or_default();
+            line.extend((0..self.modes).map(|m| types.get(m).copied().unwrap_or("").to_string()));
+            let fractions = row.axial_fractions.as_deref().unwrap_or_default();
+            line.extend((0..self.modes).map(|m| cell(fractions.get(m).copied())));
+        }
+        line
+    }
+}
+
+/// `modes=4`, `nodes=11;support_nodes=4;gauss_points=4`: a table's parameters in one cell.
+fn discretization_cell(table: &Table) -> String {
+    table
+        .discretization
+        .as_object()
+        .map(|o| {
+            o.iter()
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect::<Vec<_>>()
+                .join(";")
+        })
+        .unwrap_or_default()
+}
+
+/// The records of a frequency answer (every table, then the reference as method
+/// `reference`), each prefixed by `prefix`.
+fn frequency_records(
+    sheet: &mut Sheet,
+    response: &FrequencyResponse,
+    columns: &FrequencyColumns,
+    prefix: &[String],
+) {
+    for table in &response.tables {
+        let disc = discretization_cell(table);
+        for row in &table.rows {
+            let line = columns.row(table.method, &disc, table.dofs, row);
+            sheet.record(prefix.iter().chain(&line));
+        }
+    }
+    if let Some(reference) = &response.reference {
+        let disc = format!("nodes={};support_nodes=4;gauss_points=4", reference.nodes);
+        for row in &reference.rows {
+            let line = columns.row("reference", &disc, 2 * reference.nodes - 2, row);
+            sheet.record(prefix.iter().chain(&line));
+        }
+    }
+}
+
+/// A frequency answer: one line per method and speed (and the reference's, with
+/// `reference: true`); deviations, mode types and axial fractions where the JSON has them.
+pub fn frequencies(response: &FrequencyResponse) -> String {
+    let columns = FrequencyColumns::of(response);
+    let mut sheet = Sheet::new();
+    sheet.record(columns.header());
+    frequency_records(&mut sheet, response, &columns, &[]);
+    sheet.finish()
+}
+
+/// A Campbell diagram's crossings (`?table=crossings`): one line per order, method, mode and
+/// crossing.
+pub fn crossings(response: &CampbellResponse) -> String {
+    let physical = response.frequencies.parameters.time_scale.is_some();
+    let mut sheet = Sheet::new();
+    let mut header = vec![
+        "order [-]",
+        "method",
+        "mode",
+        "speed_ratio [-]",
+        "omega_bar [-]",
+    ];
+    if physical {
+        header.extend(["angular_speed [rad/s]", "rpm [rev/min]", "f [Hz]"]);
+    }
+    sheet.record(header);
+    for e in &response.excitation {
+        for c in &e.crossings {
+            let mut line = vec![
+                number(e.order),
+                c.method.to_string(),
+                c.mode.to_string(),
+                number(c.speed_ratio),
+                number(c.frequency),
+            ];
+            if physical {
+                line.extend([cell(c.angular_speed), cell(c.rpm), cell(c.frequency_hz)]);
+            }
+            sheet.record(line);
+        }
+    }
+    sheet.finish()
+}
+
+/// A sweep: the frequency columns of every `N`, with `N` first.
+pub fn sweep(response: &SweepResponse) -> String {
+    let mut sheet = Sheet::new();
+    let Some(first) = response.sweep.first() else {
+        return sheet.finish();
+    };
+    let columns = FrequencyColumns::of(&first.frequencies);
+    let mut header = vec!["gradient_index [-]".to_string()];
+    header.extend(columns.header());
+    sheet.record(header);
+    for point in &response.sweep {
+        let prefix = [number(point.gradient_index)];
+        frequency_records(&mut sheet, &point.frequencies, &columns, &prefix);
+    }
+    sheet.finish()
+}
+
+/// Mode shapes: a `beta` column, then one column per method, speed and mode.
+pub fn mode_shapes(response: &ModeShapesResponse) -> String {
+    let mut sheet = Sheet::new();
+    let mut header = vec!["beta [-]".to_string()];
+    let mut columns: Vec<&Vec<f64>> = Vec::new();
+    for set in &response.shapes {
+        for m in &set.modes {
+            header.push(format!(
+                "{}_gamma={}_mode={} [w/w_tip]",
+                set.method,
+                number(set.speed_ratio),
+                m.mode
+            ));
+            columns.push(&m.deflection);
+        }
+    }
+    sheet.record(header);
+    for (j, &beta) in response.stations.iter().enumerate() {
+        let line = std::iter::once(number(beta)).chain(columns.iter().map(|c| number(c[j])));
+        sheet.record(line);
+    }
+    sheet.finish()
+}
+
+/// A transient: one line per method, model and sample, every series of the JSON.
+pub fn transient(response: &TransientResponse) -> String {
+    let mut sheet = Sheet::new();
+    sheet.record([
+        "method",
+        "model",
+        "time [s]",
+        "tip_axial [m]",
+        "tip_transverse [m]",
+        "tip_transverse_velocity [m/s]",
+        "tip_foreshortening [m]",
+    ]);
+    for h in &response.histories {
+        for i in 0..h.time.len() {
+            sheet.record([
+                h.method.to_string(),
+                h.model.to_string(),
+                number(h.time[i]),
+                number(h.tip_axial[i]),
+                number(h.tip_transverse[i]),
+                number(h.tip_transverse_velocity[i]),
+                number(h.tip_foreshortening[i]),
+            ]);
+        }
+    }
+    sheet.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    /// Plain where short, scientific where a plain decimal would be absurd; always the
+    /// shortest digits that read back to the same number.
+    #[test]
+    fn numbers_are_short_and_round_trip() {
+        assert_eq!(number(1.0), "1");
+        assert_eq!(number(4.484364197432264), "4.484364197432264");
+        assert_eq!(number(0.00025), "0.00025");
+        assert_eq!(number(300.0), "300");
+        assert_eq!(number(1.5e-7), "1.5e-7");
+        assert_eq!(number(2e20), "2e20");
+        assert_eq!(number(0.0), "0");
+        for x in [1.0 / 3.0, 1e-300, 123456.789, -2.5e-9, 6.02e23, 0.1 + 0.2] {
+            assert_eq!(number(x).parse::<f64>().unwrap(), x, "{x}");
+        }
+    }
+}

@@ -1,0 +1,37 @@
+//! `POST /v1/frequencies` (JSON or CSV).
+
+use axum::extract::State;
+use axum::http::HeaderMap;
+use axum::response::Response;
+
+use crate::api::csv;
+use crate::api::error::ApiError;
+use crate::api::handlers::encoding_failed;
+use crate::api::json_body::JsonBody;
+use crate::api::metrics::record_study;
+use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::requests::{StudyRequest, frequencies};
+use crate::api::response::FrequencyResponse;
+use crate::api::state::AppState;
+
+/// Frequency tables, one per method.
+pub async fn handle(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    JsonBody(request): JsonBody<StudyRequest>,
+) -> Result<Response, ApiError> {
+    let format = negotiate(&headers, &[Format::Json, Format::Csv])?;
+    let study = frequencies::study(&request, &state.limits)?;
+    let heavy = study.reference;
+    let response = state
+        .run(study.work(), heavy, move |cache| {
+            let solved = crate::study::solve(&study, cache)?;
+            record_study(&solved);
+            Ok(FrequencyResponse::new(&study, solved))
+        })
+        .await?;
+    Ok(match format {
+        Format::Csv => respond(format, csv::frequencies(&response)),
+        _ => respond(format, response.to_json().map_err(|e| encoding_failed(&e))?),
+    })
+}

@@ -1,0 +1,102 @@
+//! The service's own routes: `GET /v1/methods` (methods, defaults and every limit in force,
+//! each from its one home), `/healthz`, `/metrics`, `/openapi.yaml`.
+
+use axum::extract::State;
+use axum::http::header;
+use axum::response::IntoResponse;
+use serde_json::{Value, json};
+
+use crate::api::OPENAPI_YAML;
+use crate::api::inputs::beam::DEFAULT_NU;
+use crate::api::inputs::methods::{
+    DEFAULT_ELEMENTS, DEFAULT_MODES, DEFAULT_PIM, MIN_GAUSS_POINTS, MIN_NODES, MIN_SUPPORT_NODES,
+};
+use crate::api::limits::Limits;
+use crate::api::requests::campbell::DEFAULT_SPEED_RANGE;
+use crate::api::requests::sweep::DEFAULT_GRADIENT_INDICES;
+use crate::api::requests::transient::{DEFAULT_MAX_STEP, DEFAULT_SAMPLES, DEFAULT_SPIN_UP};
+use crate::api::requests::{
+    DEFAULT_MODE_SHAPE_STATIONS, DEFAULT_NUM_FREQUENCIES, DEFAULT_PLOT_STATIONS,
+};
+use crate::api::state::AppState;
+use crate::material::{PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL};
+use crate::problem::{PAPER_BEAM, PAPER_SPEED_RATIOS};
+
+/// The body of `GET /v1/methods`: what a field means when it is absent, and every limit.
+pub fn methods_document(limits: &Limits, cache_capacity_bytes: u64) -> Value {
+    let (nodes, support_nodes, gauss_points) = DEFAULT_PIM;
+    let b = PAPER_BEAM;
+    json!({
+        "methods": [
+            {"method": "amm", "description": "assumed modes: clamped-free beam modes (Rayleigh-Ritz)",
+             "parameters": {"modes": {"default": DEFAULT_MODES, "minimum": 1, "maximum": limits.max_modes}}},
+            {"method": "fem", "description": "finite elements: uniform Hermite-cubic elements",
+             "parameters": {"elements": {"default": DEFAULT_ELEMENTS, "minimum": 1, "maximum": limits.max_elements}}},
+            {"method": "pim", "description": "point interpolation (meshfree): Hermite PIM on uniform nodes",
+             "parameters": {
+                "nodes": {"default": nodes, "minimum": MIN_NODES, "maximum": limits.max_nodes},
+                "support_nodes": {"default": support_nodes, "minimum": MIN_SUPPORT_NODES, "maximum": limits.max_support_nodes},
+                "gauss_points": {"default": gauss_points, "minimum": MIN_GAUSS_POINTS, "maximum": limits.max_gauss_points}}}
+        ],
+        "bending": ["chordwise", "flapwise"],
+        "defaults": {
+            "beam": {"length": b.length, "width": b.width, "thickness": b.thickness,
+                     "hub_radius": b.hub_radius, "tip_mass": b.tip_mass},
+            "material": {"ceramic": {"youngs_modulus": PAPER_CERAMIC.youngs_modulus, "density": PAPER_CERAMIC.density},
+                         "metal": {"youngs_modulus": PAPER_METAL.youngs_modulus, "density": PAPER_METAL.density},
+                         "gradient_index": PAPER_GRADIENT_INDEX},
+            "dimensionless": {"nu": DEFAULT_NU, "hub_ratio": 0.0, "tip_mass_ratio": 0.0},
+            "speed_ratios": PAPER_SPEED_RATIOS,
+            "campbell_speed_range": {"from": DEFAULT_SPEED_RANGE.from, "to": DEFAULT_SPEED_RANGE.to,
+                                     "steps": DEFAULT_SPEED_RANGE.steps},
+            "gradient_indices": DEFAULT_GRADIENT_INDICES,
+            "bending": "chordwise",
+            "coupling": "bending",
+            "num_frequencies": DEFAULT_NUM_FREQUENCIES,
+            "mode_shapes": false,
+            "reference": false,
+            "mode_shape_stations": DEFAULT_MODE_SHAPE_STATIONS,
+            "mode_shapes_endpoint_stations": DEFAULT_PLOT_STATIONS,
+            "axes": {"frequency": "dimensionless", "speed": "speed_ratio"},
+            "spin_up": {"final_speed": DEFAULT_SPIN_UP.final_speed, "ramp_time": DEFAULT_SPIN_UP.ramp_time,
+                        "duration": DEFAULT_SPIN_UP.duration},
+            "models": ["first_order", "zero_order"],
+            "samples": DEFAULT_SAMPLES,
+            "max_step": DEFAULT_MAX_STEP
+        },
+        "limits": limits,
+        "cache": {"capacity_bytes": cache_capacity_bytes}
+    })
+}
+
+/// `GET /v1/methods`.
+pub async fn methods(State(state): State<AppState>) -> impl IntoResponse {
+    axum::Json(methods_document(
+        &state.limits,
+        state.cache.capacity_bytes(),
+    ))
+}
+
+/// `GET /healthz`.
+pub async fn healthz() -> impl IntoResponse {
+    axum::Json(json!({"status": "ok"}))
+}
+
+/// `GET /metrics`: Prometheus text.
+pub async fn metrics_text(State(state): State<AppState>) -> impl IntoResponse {
+    metrics::gauge!("spinmodes_cache_entries").set(state.cache.entry_count() as f64);
+    metrics::gauge!("spinmodes_cache_bytes").set(state.cache.weighted_size() as f64);
+    metrics::gauge!("spinmodes_cache_capacity_bytes").set(state.cache.capacity_bytes() as f64);
+    (
+        [(
+            header::CONTENT_TYPE,
+            "text/plain; version=0.0.4; charset=utf-8",
+        )],
+        state.metrics.render(),
+    )
+}
+
+/// `GET /openapi.yaml`.
+pub async fn openapi() -> impl IntoResponse {
+    ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML)
+}

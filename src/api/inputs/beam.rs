@@ -1,0 +1,116 @@
+//! `beam` (SI units) and `dimensionless`: the two ways to state the problem, each validated
+//! into [`Beam`] or the dimensionless [`Problem`]; missing fields take the paper's values.
+
+use serde::Deserialize;
+
+use crate::api::error::ApiError;
+use crate::api::inputs::{non_negative, positive, present};
+use crate::material::GradedMaterial;
+use crate::objects_only;
+use crate::problem::{Beam, Bending, PAPER_BEAM, Problem, Scaled};
+use crate::units::TimeScale;
+
+/// The physical beam; missing fields take the paper's values ([`PAPER_BEAM`]).
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct BeamInput {
+    /// `L` (m).
+    #[serde(default, deserialize_with = "present")]
+    pub length: Option<f64>,
+    /// `b` (m).
+    #[serde(default, deserialize_with = "present")]
+    pub width: Option<f64>,
+    /// `h` (m).
+    #[serde(default, deserialize_with = "present")]
+    pub thickness: Option<f64>,
+    /// `R` (m).
+    #[serde(default, deserialize_with = "present")]
+    pub hub_radius: Option<f64>,
+    /// `m_tip` (kg).
+    #[serde(default, deserialize_with = "present")]
+    pub tip_mass: Option<f64>,
+}
+
+/// Dimensionless groups (`docs/model.md` §2, §5) instead of `beam` and `material`.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct DimensionlessInput {
+    /// `ν` (default 1).
+    #[serde(default, deserialize_with = "present")]
+    pub nu: Option<f64>,
+    /// `δ = R/L` (default 0).
+    #[serde(default, deserialize_with = "present")]
+    pub hub_ratio: Option<f64>,
+    /// `μ = m_tip/(ρ̄bhL)` (default 0).
+    #[serde(default, deserialize_with = "present")]
+    pub tip_mass_ratio: Option<f64>,
+}
+
+objects_only!(BeamInput, DimensionlessInput);
+
+/// `ν` of a dimensionless request when not given: the homogeneous beam against itself.
+pub const DEFAULT_NU: f64 = 1.0;
+
+impl BeamInput {
+    /// The beam at `/beam`, the paper's where a field is missing.
+    pub fn validate(input: Option<&Self>) -> Result<Beam, ApiError> {
+        let d = PAPER_BEAM;
+        let Some(b) = input else { return Ok(d) };
+        Ok(Beam {
+            length: positive("/beam/length", b.length.unwrap_or(d.length))?,
+            width: positive("/beam/width", b.width.unwrap_or(d.width))?,
+            thickness: positive("/beam/thickness", b.thickness.unwrap_or(d.thickness))?,
+            hub_radius: non_negative("/beam/hub_radius", b.hub_radius.unwrap_or(d.hub_radius))?,
+            tip_mass: non_negative("/beam/tip_mass", b.tip_mass.unwrap_or(d.tip_mass))?,
+        })
+    }
+}
+
+impl DimensionlessInput {
+    /// The dimensionless problem at `/dimensionless`.
+    pub fn validate(&self, bending: Bending) -> Result<Problem, ApiError> {
+        let nu = positive("/dimensionless/nu", self.nu.unwrap_or(DEFAULT_NU))?;
+        let hub = non_negative("/dimensionless/hub_ratio", self.hub_ratio.unwrap_or(0.0))?;
+        let tip = non_negative(
+            "/dimensionless/tip_mass_ratio",
+            self.tip_mass_ratio.unwrap_or(0.0),
+        )?;
+        Problem::new(nu, hub, tip, bending).map_err(|e| ApiError::from_model(e, "/dimensionless"))
+    }
+}
+
+/// A physical beam and material reduced to the dimensionless problem and its time scale, the
+/// library's errors pointed at the request's fields.
+pub fn scale(
+    beam: &Beam,
+    material: &GradedMaterial,
+    bending: Bending,
+) -> Result<(Problem, TimeScale), ApiError> {
+    use crate::ModelError::InvalidParameter;
+    let scaled = Scaled::from_physical(beam, material, bending).map_err(|e| match e {
+        InvalidParameter {
+            field: "nu",
+            reason,
+        } => ApiError::invalid(
+            "/material",
+            format!("the stiffness-to-mass ratio ν is not usable: {reason}"),
+        ),
+        InvalidParameter {
+            field: "tip_mass_ratio",
+            reason,
+        } => ApiError::invalid("/beam/tip_mass", format!("tip mass ratio μ: {reason}")),
+        InvalidParameter {
+            field: "hub_ratio",
+            reason,
+        } => ApiError::invalid("/beam/hub_radius", format!("hub ratio δ: {reason}")),
+        InvalidParameter { reason, .. } => ApiError::invalid(
+            "/beam",
+            format!(
+                "the beam's length and thickness with the metal's modulus and density \
+                 overflow or underflow double precision: {reason}"
+            ),
+        ),
+        other => ApiError::from_model(other, "/beam"),
+    })?;
+    Ok((scaled.problem, TimeScale::new(scaled.time_scale)))
+}

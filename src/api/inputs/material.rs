@@ -1,0 +1,80 @@
+//! `material`: the two constituents and the gradient index, validated into a
+//! [`GradedMaterial`]; missing fields take the paper's values.
+
+use serde::Deserialize;
+
+use crate::api::error::ApiError;
+use crate::api::inputs::{non_negative, positive, present};
+use crate::material::{
+    Constituent, GradedMaterial, PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL,
+};
+use crate::objects_only;
+
+/// The graded material; missing fields take the paper's values.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct MaterialInput {
+    /// Ceramic face.
+    #[serde(default, deserialize_with = "present")]
+    pub ceramic: Option<ConstituentInput>,
+    /// Metal face.
+    #[serde(default, deserialize_with = "present")]
+    pub metal: Option<ConstituentInput>,
+    /// Gradient index `N`.
+    #[serde(default, deserialize_with = "present")]
+    pub gradient_index: Option<f64>,
+}
+
+/// One constituent.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct ConstituentInput {
+    /// `E` (Pa).
+    #[serde(default, deserialize_with = "present")]
+    pub youngs_modulus: Option<f64>,
+    /// `ρ` (kg/m³).
+    #[serde(default, deserialize_with = "present")]
+    pub density: Option<f64>,
+}
+
+objects_only!(MaterialInput, ConstituentInput);
+
+impl ConstituentInput {
+    fn validate(
+        input: Option<&Self>,
+        default: Constituent,
+        face: &str,
+    ) -> Result<Constituent, ApiError> {
+        let c = input.cloned().unwrap_or_default();
+        Ok(Constituent {
+            youngs_modulus: positive(
+                &format!("/material/{face}/youngs_modulus"),
+                c.youngs_modulus.unwrap_or(default.youngs_modulus),
+            )?,
+            density: positive(
+                &format!("/material/{face}/density"),
+                c.density.unwrap_or(default.density),
+            )?,
+        })
+    }
+}
+
+impl MaterialInput {
+    /// The material at `/material`, the paper's where a field is missing; `gradient_index`
+    /// overrides the request's (a sweep's point).
+    pub fn validate(
+        input: Option<&Self>,
+        gradient_index: Option<f64>,
+    ) -> Result<GradedMaterial, ApiError> {
+        let m = input.cloned().unwrap_or_default();
+        let ceramic = ConstituentInput::validate(m.ceramic.as_ref(), PAPER_CERAMIC, "ceramic")?;
+        let metal = ConstituentInput::validate(m.metal.as_ref(), PAPER_METAL, "metal")?;
+        let n = non_negative(
+            "/material/gradient_index",
+            gradient_index
+                .or(m.gradient_index)
+                .unwrap_or(PAPER_GRADIENT_INDEX),
+        )?;
+        GradedMaterial::new(ceramic, metal, n).map_err(|e| ApiError::from_model(e, "/material"))
+    }
+}

@@ -1,0 +1,419 @@
+//! Request bodies and their validation into studies, one file per endpoint: what each endpoint
+//! accepts and every rule it enforces live there (no handler re-checks a field). The four study
+//! endpoints share one body, [`StudyRequest`]; each names the endpoint-only fields it takes in
+//! its [`Rules`], and the common checks (problem, speeds, methods, counts, limits) are here.
+
+pub mod campbell;
+pub mod frequencies;
+pub mod mode_shapes;
+pub mod sweep;
+pub mod transient;
+
+use serde::Deserialize;
+
+use crate::api::error::ApiError;
+use crate::api::inputs::beam::{BeamInput, DimensionlessInput, scale};
+use crate::api::inputs::material::MaterialInput;
+use crate::api::inputs::methods::MethodInput;
+use crate::api::inputs::speeds::SpeedsInput;
+use crate::api::inputs::{RangeInput, count, present};
+use crate::api::limits::Limits;
+use crate::basis::Discretization;
+use crate::coupled::Coupling;
+use crate::objects_only;
+use crate::problem::{Bending, PAPER_SPEED_RATIOS};
+use crate::study::Study;
+use crate::units::{FrequencyUnit, SpeedUnit};
+
+/// Default number of frequencies per speed.
+pub const DEFAULT_NUM_FREQUENCIES: usize = 5;
+/// Default mode-shape stations with `mode_shapes: true` on the table endpoints.
+pub const DEFAULT_MODE_SHAPE_STATIONS: usize = 21;
+/// Default mode-shape stations on `/v1/mode-shapes` (smooth curves).
+pub const DEFAULT_PLOT_STATIONS: usize = 101;
+
+/// The body of `/v1/frequencies`, `/v1/campbell`, `/v1/sweeps/gradient-index` and
+/// `/v1/mode-shapes`. Every field is optional (the defaults are the paper's case); unknown
+/// fields are refused, since a misspelt field silently ignored would give a wrong answer that
+/// looks right.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct StudyRequest {
+    /// The physical beam (SI units).
+    #[serde(default, deserialize_with = "present")]
+    pub beam: Option<BeamInput>,
+    /// The graded material.
+    #[serde(default, deserialize_with = "present")]
+    pub material: Option<MaterialInput>,
+    /// Dimensionless groups instead of `beam` and `material`.
+    #[serde(default, deserialize_with = "present")]
+    pub dimensionless: Option<DimensionlessInput>,
+    /// Speeds as `γ = Ω T`.
+    #[serde(default, deserialize_with = "present")]
+    pub speed_ratios: Option<Vec<f64>>,
+    /// Speeds in rad/s.
+    #[serde(default, deserialize_with = "present")]
+    pub angular_speeds: Option<Vec<f64>>,
+    /// Speeds in revolutions per minute.
+    #[serde(default, deserialize_with = "present")]
+    pub rpm: Option<Vec<f64>>,
+    /// Speeds as an even range of `γ`.
+    #[serde(default, deserialize_with = "present")]
+    pub speed_range: Option<RangeInput>,
+    /// Speeds as an even range in rad/s.
+    #[serde(default, deserialize_with = "present")]
+    pub angular_speed_range: Option<RangeInput>,
+    /// Speeds as an even range in rev/min.
+    #[serde(default, deserialize_with = "present")]
+    pub rpm_range: Option<RangeInput>,
+    /// The discretisations to compare.
+    #[serde(default, deserialize_with = "present")]
+    pub methods: Option<Vec<MethodInput>>,
+    /// `"chordwise"` (default) or `"flapwise"`.
+    #[serde(default, deserialize_with = "present")]
+    pub bending: Option<Bending>,
+    /// Frequencies per speed.
+    #[serde(default, deserialize_with = "present")]
+    pub num_frequencies: Option<usize>,
+    /// Whether to sample mode shapes (table endpoints).
+    #[serde(default, deserialize_with = "present")]
+    pub mode_shapes: Option<bool>,
+    /// Number of evenly spaced stations for mode shapes.
+    #[serde(default, deserialize_with = "present")]
+    pub mode_shape_stations: Option<usize>,
+    /// `/v1/frequencies`: a converged reference and each row's deviation from it.
+    #[serde(default, deserialize_with = "present")]
+    pub reference: Option<bool>,
+    /// `/v1/frequencies`: the model (`docs/model.md` §9).
+    #[serde(default, deserialize_with = "present")]
+    pub coupling: Option<CouplingInput>,
+    /// `/v1/campbell`: per-revolution excitation orders (1×, 2×, …).
+    #[serde(default, deserialize_with = "present")]
+    pub excitation_orders: Option<Vec<f64>>,
+    /// `/v1/campbell`, `/v1/sweeps/gradient-index`: the axes' units.
+    #[serde(default, deserialize_with = "present")]
+    pub axes: Option<AxesInput>,
+    /// `/v1/sweeps/gradient-index`: the gradient indices `N`.
+    #[serde(default, deserialize_with = "present")]
+    pub gradient_indices: Option<Vec<f64>>,
+    /// `/v1/sweeps/gradient-index`: the gradient indices as an even range.
+    #[serde(default, deserialize_with = "present")]
+    pub gradient_index_range: Option<RangeInput>,
+}
+
+/// The model of `/v1/frequencies` (`docs/model.md` §9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CouplingInput {
+    /// Transverse DOFs only.
+    Bending,
+    /// Axial and transverse DOFs coupled by `K_2`, no Coriolis term.
+    AxialBending,
+    /// Axial and transverse DOFs with the Coriolis term.
+    Gyroscopic,
+}
+
+/// Units of a plot's axes.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct AxesInput {
+    /// The frequency axis (default `dimensionless`).
+    #[serde(default, deserialize_with = "present")]
+    pub frequency: Option<FrequencyUnit>,
+    /// The speed axis (default `speed_ratio`).
+    #[serde(default, deserialize_with = "present")]
+    pub speed: Option<SpeedUnit>,
+}
+
+objects_only!(StudyRequest, AxesInput);
+
+impl<'de> Deserialize<'de> for Bending {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(deserializer)?;
+        match name.as_str() {
+            "chordwise" => Ok(Bending::Chordwise),
+            "flapwise" => Ok(Bending::Flapwise),
+            other => Err(serde::de::Error::unknown_variant(
+                other,
+                &["chordwise", "flapwise"],
+            )),
+        }
+    }
+}
+
+/// What one study endpoint takes beyond the common fields, and its defaults.
+#[derive(Debug, Clone, Copy)]
+pub struct Rules {
+    /// The route, for error messages.
+    pub path: &'static str,
+    /// The endpoint-only fields it accepts (of [`StudyRequest::endpoint_fields`]).
+    pub fields: &'static [&'static str],
+    /// Speed ratios when none are given.
+    pub default_speeds: fn() -> Vec<f64>,
+    /// Whether mode shapes are always sampled (`/v1/mode-shapes`) or on `mode_shapes: true`.
+    pub always_shapes: bool,
+}
+
+/// The paper's speed ratios (Table 1).
+pub fn paper_speeds() -> Vec<f64> {
+    PAPER_SPEED_RATIOS.to_vec()
+}
+
+/// The validated axes: physical units need a physical beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axes {
+    /// Frequency axis.
+    pub frequency: FrequencyUnit,
+    /// Speed axis.
+    pub speed: SpeedUnit,
+}
+
+impl StudyRequest {
+    /// The endpoint-only fields and whether each is given.
+    pub fn endpoint_fields(&self) -> [(&'static str, bool); 8] {
+        [
+            ("reference", self.reference.is_some()),
+            ("coupling", self.coupling.is_some()),
+            ("excitation_orders", self.excitation_orders.is_some()),
+            ("axes", self.axes.is_some()),
+            ("gradient_indices", self.gradient_indices.is_some()),
+            ("gradient_index_range", self.gradient_index_range.is_some()),
+            ("mode_shapes", self.mode_shapes.is_some()),
+            ("mode_shape_stations", self.mode_shape_stations.is_some()),
+        ]
+    }
+
+    /// The common validation: the problem, speeds, methods, frequencies, mode-shape stations,
+    /// the reference's and the coupled models' conditions and the work limit. `gradient_index`
+    /// overrides the material's (a sweep's point).
+    pub fn study(
+        &self,
+        rules: &Rules,
+        limits: &Limits,
+        gradient_index: Option<f64>,
+    ) -> Result<Study, ApiError> {
+        for (field, given) in self.endpoint_fields() {
+            if given && !rules.fields.contains(&field) {
+                return Err(ApiError::invalid(
+                    format!("/{field}"),
+                    format!("is not a field of {}", rules.path),
+                ));
+            }
+        }
+        let bending = self.bending.unwrap_or(Bending::Chordwise);
+        let (problem, time_scale, physical) = match &self.dimensionless {
+            Some(d) => {
+                if self.beam.is_some() || self.material.is_some() {
+                    return Err(ApiError::invalid(
+                        "/dimensionless",
+                        "give either dimensionless or beam and material, not both",
+                    ));
+                }
+                (d.validate(bending)?, None, None)
+            }
+            None => {
+                let beam = BeamInput::validate(self.beam.as_ref())?;
+                let material = MaterialInput::validate(self.material.as_ref(), gradient_index)?;
+                let (problem, t) = scale(&beam, &material, bending)?;
+                (problem, Some(t), Some((beam, material)))
+            }
+        };
+        let speeds = self
+            .speeds_input()
+            .validate(time_scale, &(rules.default_speeds)(), limits)?;
+        let methods = MethodInput::validate_all(self.methods.as_deref(), limits)?;
+        let k = count(
+            "/num_frequencies",
+            self.num_frequencies.unwrap_or(DEFAULT_NUM_FREQUENCIES),
+            1,
+            limits.max_num_frequencies,
+        )?;
+        // A method with fewer DOFs than `k` reports all it has (AMM with 4 modes beside FEM
+        // with 20 DOFs, the paper's comparison); a `k` no method can give is an error.
+        let most_dofs = methods.iter().map(Discretization::dofs).max().unwrap_or(0);
+        if k > most_dofs {
+            return Err(ApiError::invalid(
+                "/num_frequencies",
+                format!(
+                    "asks for {k} frequencies but the largest method has only {most_dofs} DOFs"
+                ),
+            ));
+        }
+        let mode_shape_stations = self.mode_shape_stations(rules, limits)?;
+        let reference = self.reference.unwrap_or(false);
+        if reference {
+            if k > limits.max_reference_frequencies {
+                return Err(ApiError::too_much_work(
+                    "/num_frequencies",
+                    format!(
+                        "the reference gives at most {} frequencies, {k} asked",
+                        limits.max_reference_frequencies
+                    ),
+                ));
+            }
+            if speeds.len() > limits.max_reference_speeds {
+                return Err(ApiError::too_much_work(
+                    "/reference",
+                    format!(
+                        "a reference is computed for at most {} speeds, {} given",
+                        limits.max_reference_speeds,
+                        speeds.len()
+                    ),
+                ));
+            }
+        }
+        let study = Study {
+            gradient_index: physical.as_ref().map(|(_, m)| m.gradient_index),
+            problem,
+            time_scale,
+            speeds,
+            methods,
+            num_frequencies: k,
+            mode_shape_stations,
+            reference,
+            coupling: Coupling::Bending,
+            physical,
+        };
+        let study = Study {
+            coupling: self.coupling(&study, limits)?,
+            ..study
+        };
+        if study.work() > limits.max_work {
+            return Err(ApiError::too_much_work(
+                "/methods",
+                format!(
+                    "the request's work, Σ speeds × cost per speed (DOFs³ dense, \
+                     64·DOFs·(band + 16) banded) = {:.3e}, exceeds the limit {:.3e}: use fewer \
+                     speeds or coarser discretisations",
+                    study.work(),
+                    limits.max_work
+                ),
+            ));
+        }
+        let shape_values = study.speeds.len() * study.methods.len() * k * study.mode_shape_stations;
+        if shape_values > limits.max_mode_shape_values {
+            return Err(ApiError::too_much_work(
+                "/mode_shape_stations",
+                format!(
+                    "speeds × methods × modes × stations = {shape_values} mode-shape values \
+                     exceeds the limit {}",
+                    limits.max_mode_shape_values
+                ),
+            ));
+        }
+        Ok(study)
+    }
+
+    fn speeds_input(&self) -> SpeedsInput<'_> {
+        SpeedsInput {
+            speed_ratios: self.speed_ratios.as_deref(),
+            angular_speeds: self.angular_speeds.as_deref(),
+            rpm: self.rpm.as_deref(),
+            speed_range: self.speed_range.as_ref(),
+            angular_speed_range: self.angular_speed_range.as_ref(),
+            rpm_range: self.rpm_range.as_ref(),
+        }
+    }
+
+    /// Stations: 0 without shapes; `mode_shape_stations` (or the endpoint's default) with.
+    fn mode_shape_stations(&self, rules: &Rules, limits: &Limits) -> Result<usize, ApiError> {
+        let (wants, default) = if rules.always_shapes {
+            (true, DEFAULT_PLOT_STATIONS)
+        } else {
+            (
+                self.mode_shapes.unwrap_or(false),
+                DEFAULT_MODE_SHAPE_STATIONS,
+            )
+        };
+        match (wants, self.mode_shape_stations) {
+            (false, None) => Ok(0),
+            (false, Some(_)) => Err(ApiError::invalid(
+                "/mode_shape_stations",
+                "is given but mode_shapes is not true",
+            )),
+            (true, stations) => count(
+                "/mode_shape_stations",
+                stations.unwrap_or(default),
+                2,
+                limits.max_mode_shape_stations,
+            ),
+        }
+    }
+
+    /// The coupled models' conditions: a physical chordwise beam without tip mass, no
+    /// reference or mode shapes, at most [`Limits::max_coupled_dofs`] transverse DOFs per method.
+    fn coupling(&self, study: &Study, limits: &Limits) -> Result<Coupling, ApiError> {
+        let coupling = match self.coupling.unwrap_or(CouplingInput::Bending) {
+            CouplingInput::Bending => return Ok(Coupling::Bending),
+            CouplingInput::AxialBending => Coupling::AxialBending,
+            CouplingInput::Gyroscopic => Coupling::Gyroscopic,
+        };
+        let Some((beam, _)) = &study.physical else {
+            return Err(ApiError::invalid(
+                "/coupling",
+                "the coupled models need the slenderness: give beam and material, not \
+                 dimensionless",
+            ));
+        };
+        if study.problem.bending != Bending::Chordwise {
+            return Err(ApiError::invalid(
+                "/bending",
+                "the coupled models are in the plane of rotation: bending must be chordwise",
+            ));
+        }
+        if beam.tip_mass != 0.0 {
+            return Err(ApiError::invalid(
+                "/beam/tip_mass",
+                "the coupled models (docs/model.md §9) have no tip mass",
+            ));
+        }
+        if study.reference {
+            return Err(ApiError::invalid(
+                "/reference",
+                "the converged reference is for the bending model only",
+            ));
+        }
+        if study.mode_shape_stations > 0 {
+            return Err(ApiError::invalid(
+                "/mode_shapes",
+                "mode shapes are for the bending model only",
+            ));
+        }
+        for (i, m) in study.methods.iter().enumerate() {
+            if m.dofs() > limits.max_coupled_dofs {
+                return Err(ApiError::too_much_work(
+                    format!("/methods/{i}"),
+                    format!(
+                        "the coupled models take at most {} transverse DOFs per method (dense \
+                         solves), this one has {}",
+                        limits.max_coupled_dofs,
+                        m.dofs()
+                    ),
+                ));
+            }
+        }
+        Ok(coupling)
+    }
+
+    /// The axes (`/v1/campbell`, `/v1/sweeps/gradient-index`): physical units need a time scale.
+    pub fn axes(&self, study: &Study) -> Result<Axes, ApiError> {
+        let axes = self.axes.unwrap_or_default();
+        let frequency = axes.frequency.unwrap_or(FrequencyUnit::Dimensionless);
+        let speed = axes.speed.unwrap_or(SpeedUnit::SpeedRatio);
+        if study.time_scale.is_none() {
+            if frequency != FrequencyUnit::Dimensionless {
+                return Err(ApiError::invalid(
+                    "/axes/frequency",
+                    "physical units need a physical beam and material",
+                ));
+            }
+            if speed != SpeedUnit::SpeedRatio {
+                return Err(ApiError::invalid(
+                    "/axes/speed",
+                    "physical units need a physical beam and material",
+                ));
+            }
+        }
+        Ok(Axes { frequency, speed })
+    }
+}

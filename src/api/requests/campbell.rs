@@ -1,0 +1,88 @@
+//! `POST /v1/campbell`: the common study over a speed range (default γ 0…20 in 41 steps),
+//! per-revolution excitation orders and the axes' units.
+
+use crate::api::error::ApiError;
+use crate::api::inputs::{RangeInput, positive};
+use crate::api::limits::Limits;
+use crate::api::requests::{Axes, Rules, StudyRequest};
+use crate::study::Study;
+
+/// The default speed range of a Campbell diagram, `γ` from 0 to 20 in 41 steps.
+pub const DEFAULT_SPEED_RANGE: RangeInput = RangeInput {
+    from: 0.0,
+    to: 20.0,
+    steps: 41,
+};
+
+/// Largest excitation order.
+pub const MAX_EXCITATION_ORDER: f64 = 1000.0;
+
+fn default_speeds() -> Vec<f64> {
+    // The default range is within every limit; its values cannot fail.
+    DEFAULT_SPEED_RANGE
+        .values("/speed_range", usize::MAX)
+        .unwrap_or_default()
+}
+
+/// What `/v1/campbell` takes.
+pub const RULES: Rules = Rules {
+    path: "/v1/campbell",
+    fields: &[
+        "excitation_orders",
+        "axes",
+        "mode_shapes",
+        "mode_shape_stations",
+    ],
+    default_speeds,
+    always_shapes: false,
+};
+
+/// A validated Campbell request.
+#[derive(Debug, Clone)]
+pub struct CampbellStudy {
+    /// The frequencies to draw.
+    pub study: Study,
+    /// The excitation orders.
+    pub orders: Vec<f64>,
+    /// The axes.
+    pub axes: Axes,
+}
+
+impl CampbellStudy {
+    /// Work: each crossing costs up to [`crate::study::campbell::MAX_BISECTION_STEPS`]
+    /// single-speed solves, bounded here by the study's work per order (the issue #13 estimate
+    /// will count it exactly).
+    pub fn work(&self) -> f64 {
+        self.study.work() * (1.0 + self.orders.len() as f64)
+    }
+}
+
+/// The Campbell study of a body.
+pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, ApiError> {
+    let study = request.study(&RULES, limits, None)?;
+    let orders = request.excitation_orders.clone().unwrap_or_default();
+    if orders.len() > limits.max_excitation_orders {
+        return Err(ApiError::too_much_work(
+            "/excitation_orders",
+            format!(
+                "at most {} orders, {} given",
+                limits.max_excitation_orders,
+                orders.len()
+            ),
+        ));
+    }
+    for (i, &o) in orders.iter().enumerate() {
+        if positive(&format!("/excitation_orders/{i}"), o)? > MAX_EXCITATION_ORDER {
+            return Err(ApiError::invalid(
+                format!("/excitation_orders/{i}"),
+                format!("must be at most {MAX_EXCITATION_ORDER}"),
+            ));
+        }
+    }
+    let axes = request.axes(&study)?;
+    Ok(CampbellStudy {
+        study,
+        orders,
+        axes,
+    })
+}

@@ -1,0 +1,25 @@
+//! `POST /v1/frequencies`: the common study, plus `reference`, `coupling` and mode shapes on
+//! request.
+
+use crate::api::error::ApiError;
+use crate::api::limits::Limits;
+use crate::api::requests::{Rules, StudyRequest, paper_speeds};
+use crate::study::Study;
+
+/// What `/v1/frequencies` takes.
+pub const RULES: Rules = Rules {
+    path: "/v1/frequencies",
+    fields: &[
+        "reference",
+        "coupling",
+        "mode_shapes",
+        "mode_shape_stations",
+    ],
+    default_speeds: paper_speeds,
+    always_shapes: false,
+};
+
+/// The study of a `/v1/frequencies` body.
+pub fn study(request: &StudyRequest, limits: &Limits) -> Result<Study, ApiError> {
+    request.study(&RULES, limits, None)
+}

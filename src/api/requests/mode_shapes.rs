@@ -1,0 +1,31 @@
+//! `POST /v1/mode-shapes`: the common study with shapes always sampled (101 stations by
+//! default), at most [`Limits::max_mode_shape_speeds`] speeds.
+
+use crate::api::error::ApiError;
+use crate::api::limits::Limits;
+use crate::api::requests::{Rules, StudyRequest, paper_speeds};
+use crate::study::Study;
+
+/// What `/v1/mode-shapes` takes (no `axes`: the abscissa is `β` and the ordinate `w/w(L)`).
+pub const RULES: Rules = Rules {
+    path: "/v1/mode-shapes",
+    fields: &["mode_shape_stations"],
+    default_speeds: paper_speeds,
+    always_shapes: true,
+};
+
+/// The study of a `/v1/mode-shapes` body.
+pub fn study(request: &StudyRequest, limits: &Limits) -> Result<Study, ApiError> {
+    let study = request.study(&RULES, limits, None)?;
+    if study.speeds.len() > limits.max_mode_shape_speeds {
+        return Err(ApiError::too_much_work(
+            "/speed_ratios",
+            format!(
+                "mode shapes are drawn for at most {} speeds, {} given",
+                limits.max_mode_shape_speeds,
+                study.speeds.len()
+            ),
+        ));
+    }
+    Ok(study)
+}

@@ -1,0 +1,108 @@
+//! `POST /v1/sweeps/gradient-index`: the common study at each gradient index `N` (a physical
+//! beam only), the axes' units, and the sweep's total work.
+
+use crate::api::error::ApiError;
+use crate::api::limits::Limits;
+use crate::api::requests::{Axes, Rules, StudyRequest, paper_speeds};
+use crate::study::Study;
+
+/// Default gradient indices of a sweep (the paper's Fig. 5 range).
+pub const DEFAULT_GRADIENT_INDICES: [f64; 6] = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0];
+
+/// What `/v1/sweeps/gradient-index` takes.
+pub const RULES: Rules = Rules {
+    path: "/v1/sweeps/gradient-index",
+    fields: &[
+        "axes",
+        "gradient_indices",
+        "gradient_index_range",
+        "mode_shapes",
+        "mode_shape_stations",
+    ],
+    default_speeds: paper_speeds,
+    always_shapes: false,
+};
+
+/// A validated sweep: one study per gradient index.
+#[derive(Debug, Clone)]
+pub struct SweepStudy {
+    /// `N`, in request order.
+    pub gradient_indices: Vec<f64>,
+    /// The study at each `N`.
+    pub studies: Vec<Study>,
+    /// The axes.
+    pub axes: Axes,
+}
+
+impl SweepStudy {
+    /// The sum of every point's work.
+    pub fn work(&self) -> f64 {
+        self.studies.iter().map(Study::work).sum()
+    }
+}
+
+/// The sweep of a body.
+pub fn study(request: &StudyRequest, limits: &Limits) -> Result<SweepStudy, ApiError> {
+    if request.dimensionless.is_some() {
+        return Err(ApiError::invalid(
+            "/dimensionless",
+            "a gradient-index sweep needs a material (beam and material), not dimensionless groups",
+        ));
+    }
+    let base = request.study(&RULES, limits, None)?;
+    let axes = request.axes(&base)?;
+    let (indices, pointer) = match (&request.gradient_indices, &request.gradient_index_range) {
+        (Some(_), Some(_)) => {
+            return Err(ApiError::invalid(
+                "/gradient_index_range",
+                "give gradient_indices or gradient_index_range, not both",
+            ));
+        }
+        (Some(list), None) => (list.clone(), "/gradient_indices"),
+        (None, Some(range)) => (
+            range.values("/gradient_index_range", limits.max_gradient_indices)?,
+            "/gradient_index_range",
+        ),
+        (None, None) => (DEFAULT_GRADIENT_INDICES.to_vec(), "/gradient_indices"),
+    };
+    if indices.is_empty() || indices.len() > limits.max_gradient_indices {
+        return Err(ApiError::too_much_work(
+            pointer,
+            format!(
+                "must hold 1 to {} gradient indices, got {}",
+                limits.max_gradient_indices,
+                indices.len()
+            ),
+        ));
+    }
+    let mut studies = Vec::with_capacity(indices.len());
+    for (i, &n) in indices.iter().enumerate() {
+        let at = format!("/gradient_indices/{i}");
+        if !(n.is_finite() && n >= 0.0) {
+            return Err(ApiError::invalid(
+                at,
+                format!("must be a finite number ≥ 0, got {n}"),
+            ));
+        }
+        studies.push(request.study(&RULES, limits, Some(n)).map_err(|mut e| {
+            e.pointer = Some(at.clone());
+            e
+        })?);
+    }
+    let sweep = SweepStudy {
+        gradient_indices: indices,
+        studies,
+        axes,
+    };
+    if sweep.work() > limits.max_work {
+        return Err(ApiError::too_much_work(
+            pointer,
+            format!(
+                "the sweep's work {:.3e} exceeds the limit {:.3e}",
+                sweep.work(),
+                limits.max_work
+            ),
+        ));
+    }
+    Ok(sweep)
+}

@@ -1,0 +1,260 @@
+//! `POST /v1/transient` (`docs/model.md` §9, the paper's §3.3): the body, its validation and
+//! limits, into a [`TransientStudy`].
+
+use serde::Deserialize;
+
+use crate::api::error::ApiError;
+use crate::api::inputs::beam::BeamInput;
+use crate::api::inputs::material::MaterialInput;
+use crate::api::inputs::methods::MethodInput;
+use crate::api::inputs::present;
+use crate::api::limits::Limits;
+use crate::basis::Discretization;
+use crate::material::GradedMaterial;
+use crate::objects_only;
+use crate::problem::Beam;
+use crate::transient::{Model, SpinUp};
+
+/// Default samples per history.
+pub const DEFAULT_SAMPLES: usize = 401;
+/// Default largest integration step (s): the measured tip error is ~7e-5 of the peak.
+pub const DEFAULT_MAX_STEP: f64 = 0.01;
+/// The default spin-up: 4 rad/s reached in 15 s, 20 s simulated.
+pub const DEFAULT_SPIN_UP: SpinUp = SpinUp {
+    final_speed: 4.0,
+    ramp_time: 15.0,
+    duration: 20.0,
+};
+
+/// The body of `POST /v1/transient`; every field has a default (the paper's beam, N = 0.5,
+/// the three methods, [`DEFAULT_SPIN_UP`], both models).
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct TransientRequest {
+    /// The physical beam (a tip mass is not part of this model).
+    #[serde(default, deserialize_with = "present")]
+    pub beam: Option<BeamInput>,
+    /// The graded material.
+    #[serde(default, deserialize_with = "present")]
+    pub material: Option<MaterialInput>,
+    /// The discretisations.
+    #[serde(default, deserialize_with = "present")]
+    pub methods: Option<Vec<MethodInput>>,
+    /// The spin-up profile.
+    #[serde(default, deserialize_with = "present")]
+    pub spin_up: Option<SpinUpInput>,
+    /// `"first_order"`, `"zero_order"` (default both).
+    #[serde(default, deserialize_with = "present")]
+    pub models: Option<Vec<ModelInput>>,
+    /// Samples per history.
+    #[serde(default, deserialize_with = "present")]
+    pub samples: Option<usize>,
+    /// Largest integration step in seconds.
+    #[serde(default, deserialize_with = "present")]
+    pub max_step: Option<f64>,
+}
+
+/// `spin_up`: `Ω_s` (rad/s), `T_s` (s), duration (s).
+#[derive(Debug, Default, Clone, Copy, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields)]
+pub struct SpinUpInput {
+    /// `Ω_s` (rad/s).
+    #[serde(default, deserialize_with = "present")]
+    pub final_speed: Option<f64>,
+    /// `T_s` (s).
+    #[serde(default, deserialize_with = "present")]
+    pub ramp_time: Option<f64>,
+    /// Simulated time (s).
+    #[serde(default, deserialize_with = "present")]
+    pub duration: Option<f64>,
+}
+
+objects_only!(TransientRequest, SpinUpInput);
+
+/// A transient model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelInput {
+    /// Geometric stiffening kept.
+    FirstOrder,
+    /// Geometric stiffening dropped.
+    ZeroOrder,
+}
+
+/// A validated transient request.
+#[derive(Debug, Clone)]
+pub struct TransientStudy {
+    /// The beam.
+    pub beam: Beam,
+    /// The material.
+    pub material: GradedMaterial,
+    /// The discretisations.
+    pub methods: Vec<Discretization>,
+    /// The speed profile.
+    pub spin_up: SpinUp,
+    /// The models.
+    pub models: Vec<Model>,
+    /// Samples per history.
+    pub samples: usize,
+    /// Largest step (s).
+    pub max_step: f64,
+}
+
+fn positive_at_most(pointer: &str, value: f64, max: f64) -> Result<f64, ApiError> {
+    if !(value.is_finite() && value > 0.0) {
+        return Err(ApiError::invalid(
+            pointer,
+            format!("must be a positive number, got {value}"),
+        ));
+    }
+    if value > max {
+        return Err(ApiError::too_much_work(
+            pointer,
+            format!("must be at most {max}, got {value}"),
+        ));
+    }
+    Ok(value)
+}
+
+impl TransientRequest {
+    /// Validates against the limits (422 naming the field) and converts.
+    pub fn validate(&self, limits: &Limits) -> Result<TransientStudy, ApiError> {
+        let beam = BeamInput::validate(self.beam.as_ref())?;
+        let material = MaterialInput::validate(self.material.as_ref(), None)?;
+        // The same reduction as the frequency endpoints: refuses what overflows.
+        crate::api::inputs::beam::scale(&beam, &material, crate::problem::Bending::Chordwise)?;
+        if beam.tip_mass != 0.0 {
+            return Err(ApiError::invalid(
+                "/beam/tip_mass",
+                "the transient model (docs/model.md §9) has no tip mass",
+            ));
+        }
+        let methods = MethodInput::validate_all(self.methods.as_deref(), limits)?;
+        for (i, m) in methods.iter().enumerate() {
+            if m.dofs() > limits.max_transient_dofs {
+                return Err(ApiError::too_much_work(
+                    format!("/methods/{i}"),
+                    format!(
+                        "the transient takes at most {} transverse DOFs per method, this one \
+                         has {}",
+                        limits.max_transient_dofs,
+                        m.dofs()
+                    ),
+                ));
+            }
+        }
+        let input = self.spin_up.unwrap_or_default();
+        let d = DEFAULT_SPIN_UP;
+        let spin_up = SpinUp {
+            final_speed: positive_at_most(
+                "/spin_up/final_speed",
+                input.final_speed.unwrap_or(d.final_speed),
+                limits.max_final_speed,
+            )?,
+            ramp_time: positive_at_most(
+                "/spin_up/ramp_time",
+                input.ramp_time.unwrap_or(d.ramp_time),
+                limits.max_duration,
+            )?,
+            duration: positive_at_most(
+                "/spin_up/duration",
+                input.duration.unwrap_or(d.duration),
+                limits.max_duration,
+            )?,
+        };
+        let models_in = self
+            .models
+            .clone()
+            .unwrap_or_else(|| vec![ModelInput::FirstOrder, ModelInput::ZeroOrder]);
+        if models_in.is_empty() || models_in.len() > 2 {
+            return Err(ApiError::invalid(
+                "/models",
+                "give one or both of first_order, zero_order",
+            ));
+        }
+        if models_in.len() == 2 && models_in[0] == models_in[1] {
+            return Err(ApiError::invalid("/models/1", "is a duplicate"));
+        }
+        let models = models_in
+            .iter()
+            .map(|m| match m {
+                ModelInput::FirstOrder => Model::FirstOrder,
+                ModelInput::ZeroOrder => Model::ZeroOrder,
+            })
+            .collect();
+        let samples = self.samples.unwrap_or(DEFAULT_SAMPLES);
+        if samples < 2 {
+            return Err(ApiError::invalid(
+                "/samples",
+                format!("must be at least 2, got {samples}"),
+            ));
+        }
+        if samples > limits.max_samples {
+            return Err(ApiError::too_much_work(
+                "/samples",
+                format!("must be at most {}, got {samples}", limits.max_samples),
+            ));
+        }
+        let max_step = self.max_step.unwrap_or(DEFAULT_MAX_STEP);
+        if !(max_step.is_finite() && max_step >= limits.min_step) {
+            return Err(ApiError::invalid(
+                "/max_step",
+                format!("must be at least {} s, got {max_step}", limits.min_step),
+            ));
+        }
+        let study = TransientStudy {
+            beam,
+            material,
+            methods,
+            spin_up,
+            models,
+            samples,
+            max_step,
+        };
+        if study.steps() > limits.max_steps as f64 {
+            return Err(ApiError::too_much_work(
+                "/max_step",
+                format!(
+                    "{:.0} steps per history exceed the limit {}: use a larger max_step or a \
+                     shorter duration",
+                    study.steps(),
+                    limits.max_steps
+                ),
+            ));
+        }
+        if study.work() > limits.max_work {
+            return Err(ApiError::too_much_work(
+                "/methods",
+                format!(
+                    "the transient's work, Σ models × steps × (n³/3 + 20n² + 500) with n = 2 \
+                     DOFs = {:.3e}, exceeds the limit {:.3e}: use a larger max_step, a shorter \
+                     duration or coarser methods",
+                    study.work(),
+                    limits.max_work
+                ),
+            ));
+        }
+        Ok(study)
+    }
+}
+
+impl TransientStudy {
+    /// Integration steps per history.
+    pub fn steps(&self) -> f64 {
+        let interval = self.spin_up.duration / (self.samples - 1) as f64;
+        (self.samples - 1) as f64 * (interval / self.max_step).ceil().max(1.0)
+    }
+
+    /// `Σ methods × models × steps × (n³/3 + 20 n² + 500)`, `n` the coupled DOFs: one LU, the
+    /// right-hand side and the step's fixed cost.
+    pub fn work(&self) -> f64 {
+        let steps = self.steps();
+        self.methods
+            .iter()
+            .map(|m| {
+                let n = 2.0 * m.dofs() as f64;
+                self.models.len() as f64 * steps * (n.powi(3) / 3.0 + 20.0 * n * n + 500.0)
+            })
+            .sum()
+    }
+}

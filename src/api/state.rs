@@ -1,0 +1,146 @@
+//! The service's state: the model cache, the limits, the heavy-work gates and the metrics
+//! handle, shared by every request; and the gate itself ([`AppState::run`]).
+
+use std::sync::Arc;
+
+use axum::http::StatusCode;
+use metrics_exporter_prometheus::PrometheusHandle;
+use tokio::sync::Semaphore;
+
+use crate::api::error::ApiError;
+use crate::api::limits::Limits;
+use crate::cache::ModelCache;
+
+/// Shared state: the model cache, the limits, the heavy-work gates and the metrics handle.
+/// Cloned per request by the router, so one reference count for all of it.
+#[derive(Clone)]
+pub struct AppState(Arc<Shared>);
+
+/// What [`AppState`] shares.
+pub struct Shared {
+    /// Assembled and reduced systems.
+    pub cache: ModelCache,
+    /// Published limits.
+    pub limits: Limits,
+    /// Heavy requests running.
+    workers: Arc<Semaphore>,
+    /// Heavy requests running or waiting.
+    queue: Arc<Semaphore>,
+    /// The Prometheus recorder's handle.
+    pub metrics: PrometheusHandle,
+    /// Which origins browsers may call from.
+    pub cors: CorsPolicy,
+}
+
+/// The origins allowed to call from a browser (CORS).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum CorsPolicy {
+    /// Any origin (`*`): the API carries no credentials, so any page may compute with it.
+    #[default]
+    Any,
+    /// These origins only.
+    List(Vec<axum::http::HeaderValue>),
+    /// No CORS headers: browsers refuse cross-origin calls.
+    Off,
+}
+
+impl std::str::FromStr for CorsPolicy {
+    type Err = String;
+
+    /// `*` for any origin, `none` for none, else a comma-separated list of origins.
+    fn from_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "*" => Ok(Self::Any),
+            "" | "none" => Ok(Self::Off),
+            list => list
+                .split(',')
+                .map(|o| {
+                    axum::http::HeaderValue::from_str(o.trim())
+                        .map_err(|_| format!("{o:?} is not a valid origin"))
+                })
+                .collect::<Result<_, _>>()
+                .map(Self::List),
+        }
+    }
+}
+
+impl std::ops::Deref for AppState {
+    type Target = Shared;
+
+    fn deref(&self) -> &Shared {
+        &self.0
+    }
+}
+
+impl AppState {
+    /// State with a cache of `cache_bytes` and the given limits.
+    pub fn new(cache_bytes: u64, limits: Limits) -> Self {
+        Self(Arc::new(Shared {
+            cache: ModelCache::new(cache_bytes),
+            workers: Arc::new(Semaphore::new(limits.max_concurrent_heavy.max(1))),
+            queue: Arc::new(Semaphore::new(
+                limits.max_concurrent_heavy.max(1) + limits.max_queued_heavy,
+            )),
+            limits,
+            metrics: crate::api::metrics::handle(),
+            cors: CorsPolicy::Any,
+        }))
+    }
+
+    /// The same state with another CORS policy (before the router is built).
+    pub fn with_cors(self, cors: CorsPolicy) -> Self {
+        match Arc::try_unwrap(self.0) {
+            Ok(mut shared) => {
+                shared.cors = cors;
+                Self(Arc::new(shared))
+            }
+            // Shared already: the policy applies to routers built from this clone on.
+            Err(shared) => Self(Arc::new(Shared {
+                cache: shared.cache.clone(),
+                limits: shared.limits.clone(),
+                workers: shared.workers.clone(),
+                queue: shared.queue.clone(),
+                metrics: shared.metrics.clone(),
+                cors,
+            })),
+        }
+    }
+}
+
+impl AppState {
+    /// Solves small jobs inline (they cost less than a thread hand-off) and large ones on the
+    /// blocking pool behind a concurrency limit and a bounded queue (503 with Retry-After when
+    /// full), so that a flood of large requests cannot starve small ones.
+    pub async fn run<T, F>(&self, work: f64, heavy: bool, job: F) -> Result<T, ApiError>
+    where
+        T: Send + 'static,
+        F: FnOnce(&ModelCache) -> Result<T, ApiError> + Send + 'static,
+    {
+        if work <= self.limits.inline_work && !heavy {
+            return job(&self.cache);
+        }
+        let _queued = self.queue.clone().try_acquire_owned().map_err(|_| {
+            metrics::counter!("spinmodes_rejected_overload_total").increment(1);
+            ApiError::overloaded(
+                "too many large requests are queued; retry later or send a smaller request",
+                1,
+            )
+        })?;
+        let _running = self
+            .workers
+            .clone()
+            .acquire_owned()
+            .await
+            .map_err(|_| ApiError::overloaded("the server is shutting down", 1))?;
+        let cache = self.cache.clone();
+        tokio::task::spawn_blocking(move || job(&cache))
+            .await
+            .map_err(|err| {
+                ApiError::new(
+                    StatusCode::INTERNAL_SERVER_ERROR,
+                    "internal",
+                    format!("the solver task failed: {err}"),
+                )
+            })?
+    }
+}

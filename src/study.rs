@@ -1,0 +1,362 @@
+//! A study: one problem solved by several discretisations at a list of speeds, with an
+//! optional converged reference (`docs/model.md` §2–§9). This is what the server, the CLI and a
+//! benchmark all call; its results are in the model's terms (`λ = ω̄²` per mode and speed), and
+//! the physical units come from [`crate::units`].
+//!
+//! - [`solve`]: the cached preparation per method, the per-speed solves (two dense systems of
+//!   one size side by side), the coupled models of §9 in the dimensionless `λ̄ = ω² T²`, the
+//!   reference and each frequency's deviation from it.
+//! - [`campbell`]: where modes meet per-revolution excitation lines.
+//! - [`unit_tip`]: mode shapes scaled to a unit tip deflection.
+
+pub mod campbell;
+
+use std::time::Instant;
+
+use crate::basis::Discretization;
+use crate::cache::{CacheOutcome, ModelCache};
+use crate::coupled::{CoupledSystem, Coupling};
+use crate::error::ModelError;
+use crate::material::GradedMaterial;
+use crate::problem::{Beam, Problem};
+use crate::solve::{SolveOptions, solve_all};
+use crate::units::{Speed, TimeScale};
+
+/// A validated study: everything the solvers need.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    /// The dimensionless problem.
+    pub problem: Problem,
+    /// `T` for physical requests; `None` for dimensionless ones.
+    pub time_scale: Option<TimeScale>,
+    /// The gradient index `N`, for physical requests.
+    pub gradient_index: Option<f64>,
+    /// The speeds, in request order.
+    pub speeds: Vec<Speed>,
+    /// Discretisations, in request order.
+    pub methods: Vec<Discretization>,
+    /// Frequencies per speed (a method with fewer DOFs gives all it has).
+    pub num_frequencies: usize,
+    /// Mode-shape stations (0: no shapes).
+    pub mode_shape_stations: usize,
+    /// Whether to compute the converged reference.
+    pub reference: bool,
+    /// Bending only, or coupled axial–bending (`docs/model.md` §9).
+    pub coupling: Coupling,
+    /// The physical beam and material (physical requests only; the coupled models need them).
+    pub physical: Option<(Beam, GradedMaterial)>,
+}
+
+impl Study {
+    /// The speed ratios `γ`, in request order.
+    pub fn speed_ratios(&self) -> Vec<f64> {
+        self.speeds.iter().map(|s| s.speed_ratio).collect()
+    }
+
+    /// The study's work, `Σ_methods speeds × cost per speed` in units of a dense `n³`
+    /// ([`crate::solve::solve_cost`]: `n³` dense, `64 n (w + 16)` banded; the coupled models:
+    /// a dense solve of `2n`, the gyroscopic SVD of the `4n` state matrix about 64 of those).
+    pub fn work(&self) -> f64 {
+        let speeds = self.speeds.len() as f64;
+        let per_speed = |m: &Discretization| {
+            let n = 2.0 * m.dofs() as f64;
+            match self.coupling {
+                Coupling::Bending => crate::solve::solve_cost(m),
+                Coupling::AxialBending => n.powi(3),
+                Coupling::Gyroscopic => 64.0 * n.powi(3),
+            }
+        };
+        self.methods.iter().map(|m| speeds * per_speed(m)).sum()
+    }
+
+    /// What one method's solve computes.
+    fn options(&self, d: &Discretization) -> SolveOptions {
+        SolveOptions {
+            num_frequencies: self.num_frequencies.min(d.dofs()),
+            mode_shape_stations: self.mode_shape_stations,
+        }
+    }
+}
+
+/// Which part of a study failed, so that the caller can point at the request's field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudyPart {
+    /// The method at this index.
+    Method(usize),
+    /// The converged reference.
+    Reference,
+    /// A coupled model's solve at some speed.
+    Coupling,
+}
+
+/// A study's failure: the part and the library's error.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyError {
+    /// Where.
+    pub part: StudyPart,
+    /// What.
+    pub error: ModelError,
+}
+
+impl StudyError {
+    fn at(part: StudyPart) -> impl FnOnce(ModelError) -> Self {
+        move |error| Self { part, error }
+    }
+}
+
+/// One speed's modes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalRow {
+    /// The speed, as given.
+    pub speed: Speed,
+    /// `λ = ω̄²` per mode, ascending (negative: divergence).
+    pub eigenvalues: Vec<f64>,
+    /// Mode shapes at the study's stations, mass-normalised with the tip positive.
+    pub shapes: Option<Vec<Vec<f64>>>,
+    /// Coupled models: each mode's axial share of kinetic energy.
+    pub axial_fractions: Option<Vec<f64>>,
+    /// With a reference: `(ω̄ - ω̄_ref)/ω̄_ref` per mode, `None` where either is missing.
+    pub deviations: Option<Vec<Option<f64>>>,
+}
+
+impl ModalRow {
+    /// `ω̄ = sqrt(λ)` per mode, `None` for an unstable one.
+    pub fn frequencies(&self) -> Vec<Option<f64>> {
+        self.eigenvalues.iter().map(|&l| frequency(l)).collect()
+    }
+}
+
+/// `ω̄ = sqrt(λ)` for a stable mode (`λ > 0`).
+pub fn frequency(eigenvalue: f64) -> Option<f64> {
+    (eigenvalue > 0.0).then(|| eigenvalue.sqrt())
+}
+
+/// A coupled mode's type: `"axial"` when more than half its kinetic energy is axial.
+pub fn mode_type(axial_fraction: f64) -> &'static str {
+    if axial_fraction > 0.5 {
+        "axial"
+    } else {
+        "bending"
+    }
+}
+
+/// One method's results.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodTable {
+    /// The discretisation.
+    pub discretization: Discretization,
+    /// DOFs solved (axial + transverse for the coupled models).
+    pub dofs: usize,
+    /// Modes per row.
+    pub num_frequencies: usize,
+    /// Whether the prepared system came from the cache (`None`: not cached, the coupled models).
+    pub cache: Option<CacheOutcome>,
+    /// Seconds assembling when this study built the system.
+    pub assembly_seconds: Option<f64>,
+    /// Seconds solving (systems solved side by side share the time).
+    pub solve_seconds: f64,
+    /// One row per speed.
+    pub rows: Vec<ModalRow>,
+}
+
+/// The converged reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceTable {
+    /// Node count of the finest mesh.
+    pub nodes: usize,
+    /// Whether the last refinement changed every frequency by less than `tolerance`.
+    pub converged: bool,
+    /// The largest relative change in the last refinement.
+    pub last_change: f64,
+    /// [`crate::reference::REFERENCE_TOLERANCE`].
+    pub tolerance: f64,
+    /// Seconds spent.
+    pub seconds: f64,
+    /// One row per speed (deviations from itself are zero).
+    pub rows: Vec<ModalRow>,
+}
+
+/// A solved study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solved {
+    /// One table per method, in study order.
+    pub tables: Vec<MethodTable>,
+    /// The reference, when asked for.
+    pub reference: Option<ReferenceTable>,
+}
+
+/// Solves every method of the study at every speed (and the reference when asked).
+pub fn solve(study: &Study, cache: &ModelCache) -> Result<Solved, StudyError> {
+    let mut tables = if study.coupling == Coupling::Bending {
+        bending_tables(study, cache)?
+    } else {
+        study
+            .methods
+            .iter()
+            .enumerate()
+            .map(|(i, d)| coupled_table(study, i, d))
+            .collect::<Result<_, _>>()?
+    };
+    let reference = study
+        .reference
+        .then(|| reference_table(study, &mut tables))
+        .transpose()?;
+    Ok(Solved { tables, reference })
+}
+
+fn bending_tables(study: &Study, cache: &ModelCache) -> Result<Vec<MethodTable>, StudyError> {
+    let mut prepared = Vec::with_capacity(study.methods.len());
+    for (i, d) in study.methods.iter().enumerate() {
+        let (solver, outcome) = cache
+            .get_or_build(d, study.problem.tip_mass_ratio)
+            .map_err(StudyError::at(StudyPart::Method(i)))?;
+        prepared.push((solver, outcome, study.options(d)));
+    }
+    let jobs: Vec<crate::solve::Job<'_>> = prepared
+        .iter()
+        .map(|(solver, _, options)| (solver.as_ref(), *options))
+        .collect();
+    let speed_ratios = study.speed_ratios();
+    let start = Instant::now();
+    let solved = solve_all(&jobs, &study.problem, &speed_ratios);
+    let seconds = start.elapsed().as_secs_f64() / jobs.len().max(1) as f64;
+    let mut tables = Vec::with_capacity(study.methods.len());
+    for (i, ((d, (solver, outcome, options)), solutions)) in
+        study.methods.iter().zip(&prepared).zip(solved).enumerate()
+    {
+        let solutions = solutions.map_err(StudyError::at(StudyPart::Method(i)))?;
+        let rows = solutions
+            .into_iter()
+            .zip(&study.speeds)
+            .map(|(s, &speed)| ModalRow {
+                speed,
+                eigenvalues: s.modes.iter().map(|m| m.eigenvalue).collect(),
+                shapes: (study.mode_shape_stations > 0).then(|| {
+                    s.modes
+                        .into_iter()
+                        .map(|m| m.shape.unwrap_or_default())
+                        .collect()
+                }),
+                axial_fractions: None,
+                deviations: None,
+            })
+            .collect();
+        tables.push(MethodTable {
+            discretization: *d,
+            dofs: d.dofs(),
+            num_frequencies: options.num_frequencies,
+            cache: Some(*outcome),
+            assembly_seconds: (*outcome == CacheOutcome::Miss).then(|| solver.build_seconds()),
+            solve_seconds: seconds,
+            rows,
+        });
+    }
+    Ok(tables)
+}
+
+/// One method's table for a coupled model (`docs/model.md` §9): the matrices are assembled in
+/// physical units for the study's beam (not cached: dense and cheap at the sizes allowed),
+/// solved at `Ω = γ/T`, and reported as `λ̄ = ω² T²` like the bending tables.
+fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTable, StudyError> {
+    let not_physical = || StudyError {
+        part: StudyPart::Coupling,
+        error: ModelError::invalid("coupling", "the coupled models need a physical beam"),
+    };
+    let (beam, material) = study.physical.as_ref().ok_or_else(not_physical)?;
+    let t = study.time_scale.ok_or_else(not_physical)?;
+    let start = Instant::now();
+    let system =
+        CoupledSystem::assemble(d, beam, material).map_err(StudyError::at(StudyPart::Method(i)))?;
+    let k = study.num_frequencies.min(system.dofs());
+    let scale = t.seconds() * t.seconds();
+    let rows = study
+        .speeds
+        .iter()
+        .map(|&speed| {
+            let modes = system
+                .modes(t.angular_speed(speed.speed_ratio), study.coupling, k)
+                .map_err(StudyError::at(StudyPart::Coupling))?;
+            Ok(ModalRow {
+                speed,
+                eigenvalues: modes.iter().map(|m| m.eigenvalue * scale).collect(),
+                shapes: None,
+                axial_fractions: Some(modes.iter().map(|m| m.axial_fraction).collect()),
+                deviations: None,
+            })
+        })
+        .collect::<Result<_, StudyError>>()?;
+    Ok(MethodTable {
+        discretization: *d,
+        dofs: system.dofs(),
+        num_frequencies: k,
+        cache: None,
+        assembly_seconds: None,
+        solve_seconds: start.elapsed().as_secs_f64(),
+        rows,
+    })
+}
+
+/// The converged reference, and every table's deviations from it.
+fn reference_table(
+    study: &Study,
+    tables: &mut [MethodTable],
+) -> Result<ReferenceTable, StudyError> {
+    let start = Instant::now();
+    let r = crate::reference::converged_reference(
+        &study.problem,
+        &study.speed_ratios(),
+        study.num_frequencies,
+    )
+    .map_err(StudyError::at(StudyPart::Reference))?;
+    let mut rows: Vec<ModalRow> = study
+        .speeds
+        .iter()
+        .zip(r.eigenvalues)
+        .map(|(&speed, eigenvalues)| ModalRow {
+            speed,
+            eigenvalues,
+            shapes: None,
+            axial_fractions: None,
+            deviations: None,
+        })
+        .collect();
+    let reference: Vec<Vec<Option<f64>>> = rows.iter().map(ModalRow::frequencies).collect();
+    for rows in tables.iter_mut().map(|t| &mut t.rows).chain([&mut rows]) {
+        for (row, reference) in rows.iter_mut().zip(&reference) {
+            row.deviations = Some(deviations(&row.frequencies(), reference));
+        }
+    }
+    Ok(ReferenceTable {
+        nodes: r.nodes,
+        converged: r.converged,
+        last_change: r.last_change,
+        tolerance: crate::reference::REFERENCE_TOLERANCE,
+        seconds: start.elapsed().as_secs_f64(),
+        rows,
+    })
+}
+
+/// `(ω̄ - ω̄_ref)/ω̄_ref` mode by mode, `None` where either is missing.
+fn deviations(frequencies: &[Option<f64>], reference: &[Option<f64>]) -> Vec<Option<f64>> {
+    frequencies
+        .iter()
+        .enumerate()
+        .map(|(m, f)| match (f, reference.get(m).copied().flatten()) {
+            (Some(f), Some(r)) => Some((f - r) / r),
+            _ => None,
+        })
+        .collect()
+}
+
+/// A mode shape scaled to unit tip deflection, `w(β)/w(1)`; a mode whose tip does not move
+/// (to round-off: `|w(1)| ≤ 1e-9 max|w|`) keeps its mass normalisation.
+pub fn unit_tip(shape: &[f64]) -> Vec<f64> {
+    let tip = shape.last().copied().unwrap_or(0.0);
+    let peak = shape.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let scale = if tip.abs() > 1e-9 * peak {
+        1.0 / tip
+    } else {
+        1.0
+    };
+    shape.iter().map(|x| x * scale).collect()
+}

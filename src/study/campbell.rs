@@ -1,0 +1,105 @@
+//! Campbell-diagram crossings (`docs/model.md` §2): the speeds where a mode's frequency meets a
+//! per-revolution excitation line `ω̄ = order · γ`. A crossing is bracketed by a sign change of
+//! `ω̄_m(γ) - order · γ` between neighbouring sampled speeds and refined by bisection, each step
+//! a fresh single-speed solve of the same prepared system.
+
+use crate::cache::ModelCache;
+use crate::coupled::Coupling;
+use crate::solve::SolveOptions;
+use crate::study::{Solved, Study, StudyError, StudyPart, frequency};
+
+/// Most bisection steps per crossing (the bracket reaches round-off well before).
+pub const MAX_BISECTION_STEPS: usize = 100;
+
+/// Where a mode meets an excitation line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// The method's index in the study.
+    pub method: usize,
+    /// Mode number, from 1.
+    pub mode: usize,
+    /// `γ` at the crossing.
+    pub speed_ratio: f64,
+    /// `ω̄ = order · γ` at the crossing.
+    pub frequency: f64,
+}
+
+/// One excitation order and its crossings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Excitation {
+    /// The order (1 for 1× per revolution).
+    pub order: f64,
+    /// Crossings with every mode of every method, in speed order per mode.
+    pub crossings: Vec<Crossing>,
+}
+
+/// The crossings of every order with every mode of every bending-model table of `solved`.
+pub fn crossings(
+    study: &Study,
+    solved: &Solved,
+    cache: &ModelCache,
+    orders: &[f64],
+) -> Result<Vec<Excitation>, StudyError> {
+    let mut out = Vec::with_capacity(orders.len());
+    for &order in orders {
+        let mut crossings = Vec::new();
+        for (method, (table, d)) in solved.tables.iter().zip(&study.methods).enumerate() {
+            if study.coupling != Coupling::Bending {
+                continue;
+            }
+            let (solver, _) = cache
+                .get_or_build(d, study.problem.tip_mass_ratio)
+                .map_err(|error| StudyError {
+                    part: StudyPart::Method(method),
+                    error,
+                })?;
+            let options = SolveOptions {
+                num_frequencies: table.num_frequencies,
+                mode_shape_stations: 0,
+            };
+            let gap = |gamma: f64, mode: usize| -> Option<f64> {
+                let s = solver.solve(&study.problem, &[gamma], options).ok()?;
+                s[0].modes[mode].frequency().map(|f| f - order * gamma)
+            };
+            for mode in 0..table.num_frequencies {
+                for pair in table.rows.windows(2) {
+                    let (a, b) = (&pair[0], &pair[1]);
+                    let (Some(fa), Some(fb)) = (
+                        frequency(a.eigenvalues[mode]),
+                        frequency(b.eigenvalues[mode]),
+                    ) else {
+                        continue;
+                    };
+                    let (ga, gb) = (a.speed.speed_ratio, b.speed.speed_ratio);
+                    let (da, db) = (fa - order * ga, fb - order * gb);
+                    if da == 0.0 || da.signum() == db.signum() {
+                        continue;
+                    }
+                    let (mut lo, mut hi, mut dlo) = (ga, gb, da);
+                    for _ in 0..MAX_BISECTION_STEPS {
+                        let mid = 0.5 * (lo + hi);
+                        if mid <= lo || mid >= hi {
+                            break;
+                        }
+                        let Some(dm) = gap(mid, mode) else { break };
+                        if dm.signum() == dlo.signum() {
+                            lo = mid;
+                            dlo = dm;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    let gamma = 0.5 * (lo + hi);
+                    crossings.push(Crossing {
+                        method,
+                        mode: mode + 1,
+                        speed_ratio: gamma,
+                        frequency: order * gamma,
+                    });
+                }
+            }
+        }
+        out.push(Excitation { order, crossings });
+    }
+    Ok(out)
+}

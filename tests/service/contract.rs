@@ -1,0 +1,546 @@
+//! The contract's facts, each held to its one home: object-valued fields refuse arrays on every
+//! endpoint (the rule is on the types), `openapi.yaml`'s defaults are what the server does and a
+//! default-constructed request of every operation is accepted, its limits are `Limits`, and the
+//! HTTP conventions (q-values, `Vary`, CORS, metrics HELP lines), the CSV forms and the echoed
+//! speeds behave as documented. Each test here failed before the reshaping of issue #12.
+
+use serde_json::{Map, Value, json};
+use spinmodes::api::limits::Limits;
+
+use crate::server::*;
+
+/// The request schema of each study endpoint and the transient.
+const OPERATIONS: [(&str, &str); 5] = [
+    ("/v1/frequencies", "FrequencyRequest"),
+    ("/v1/campbell", "CampbellRequest"),
+    ("/v1/sweeps/gradient-index", "SweepRequest"),
+    ("/v1/mode-shapes", "ModeShapesRequest"),
+    ("/v1/transient", "TransientRequest"),
+];
+
+/// Follows a `$ref` within the spec.
+fn resolve<'a>(spec: &'a Value, schema: &'a Value) -> &'a Value {
+    match schema.get("$ref").and_then(Value::as_str) {
+        Some(r) => {
+            let name = r.rsplit('/').next().unwrap();
+            &spec["components"]["schemas"][name]
+        }
+        None => schema,
+    }
+}
+
+/// JSON pointers of every object-valued field under `schema` (array items as `/0`), each
+/// with the smallest valid body that reaches it with an array in its place.
+fn object_fields(spec: &Value, schema: &Value, at: &str, out: &mut Vec<(String, Value)>) {
+    let schema = resolve(spec, schema);
+    let Some(props) = schema.get("properties").and_then(Value::as_object) else {
+        return;
+    };
+    for (name, prop) in props {
+        let prop = resolve(spec, prop);
+        let pointer = format!("{at}/{name}");
+        if prop.get("type") == Some(&json!("object")) {
+            out.push((pointer.clone(), Value::Null));
+            object_fields(spec, prop, &pointer, out);
+        } else if prop.get("type") == Some(&json!("array"))
+            && resolve(spec, &prop["items"]).get("type") == Some(&json!("object"))
+        {
+            out.push((format!("{pointer}/0"), Value::Null));
+        }
+    }
+}
+
+/// A body with an array at `pointer` and, on the way there, the smallest objects and arrays
+/// (a `methods` item is `{"method": "fem"}` around a nested array).
+fn body_with_array_at(pointer: &str) -> Value {
+    let tokens: Vec<&str> = pointer.split('/').skip(1).collect();
+    fn build(tokens: &[&str]) -> Value {
+        match tokens {
+            [] => json!([1, 2, 3]),
+            [index, rest @ ..] if index.parse::<usize>().is_ok() => Value::Array(vec![build(rest)]),
+            [name, rest @ ..] => {
+                let mut map = Map::new();
+                map.insert(name.to_string(), build(rest));
+                Value::Object(map)
+            }
+        }
+    }
+    build(&tokens)
+}
+
+#[tokio::test]
+async fn an_array_in_place_of_any_object_is_refused_naming_it() {
+    let s = Server::start().await;
+    let spec = spec();
+    for (path, schema_name) in OPERATIONS {
+        let schema = &spec["components"]["schemas"][schema_name];
+        let mut fields = Vec::new();
+        object_fields(&spec, schema, "", &mut fields);
+        assert!(
+            fields.iter().any(|(p, _)| p == "/beam"),
+            "{schema_name}: {fields:?}"
+        );
+        for (pointer, _) in fields {
+            let body = body_with_array_at(&pointer);
+            let (status, problem) = s.post(path, &body).await;
+            assert_eq!(status, 422, "{path} {pointer}: {problem}");
+            assert_eq!(problem["pointer"], json!(pointer), "{path}: {problem}");
+            assert!(
+                problem["detail"]
+                    .as_str()
+                    .unwrap()
+                    .contains("a JSON object"),
+                "{problem}"
+            );
+        }
+        let (status, problem) = s.post(path, &json!([1, 2])).await;
+        assert_eq!(
+            (status, problem["pointer"].clone()),
+            (422, json!("")),
+            "{path}"
+        );
+    }
+    // The case of the issue: a range read positionally.
+    let (status, problem) = s
+        .post("/v1/campbell", &json!({"rpm_range": [0, 600, 3]}))
+        .await;
+    assert_eq!(status, 422);
+    assert_eq!(problem["pointer"], "/rpm_range");
+}
+
+/// An answer without its `cache` fields (hit or miss depends on what came before).
+fn without_cache(mut value: Value) -> Value {
+    match &mut value {
+        Value::Object(map) => {
+            map.remove("cache");
+            for v in map.values_mut() {
+                *v = without_cache(v.take());
+            }
+        }
+        Value::Array(items) => {
+            for v in items.iter_mut() {
+                *v = without_cache(v.take());
+            }
+        }
+        _ => {}
+    }
+    value
+}
+
+/// The body a client generated from the spec sends when every field is left at its default:
+/// each property that declares a `default`, recursively for objects it must then build.
+fn defaults_body(spec: &Value, schema: &Value) -> Value {
+    let schema = resolve(spec, schema);
+    let mut body = Map::new();
+    for (name, prop) in schema["properties"].as_object().unwrap() {
+        if let Some(d) = prop.get("default") {
+            body.insert(name.clone(), d.clone());
+        }
+    }
+    Value::Object(body)
+}
+
+#[tokio::test]
+async fn a_default_constructed_request_of_every_operation_is_accepted() {
+    let s = Server::start().await;
+    let spec = spec();
+    for (path, schema_name) in OPERATIONS {
+        let body = defaults_body(&spec, &spec["components"]["schemas"][schema_name]);
+        let (status, answer) = s.post(path, &body).await;
+        assert_eq!(status, 200, "{path} {body}: {answer}");
+        // No Accept header (a generated client's): JSON on every endpoint.
+        let r = s.client.post(s.url(path)).json(&body).send().await.unwrap();
+        assert_eq!(r.headers()["content-type"], "application/json", "{path}");
+        let plain: Value = r.json().await.unwrap();
+        assert_eq!(without_cache(plain), without_cache(answer), "{path}");
+    }
+}
+
+/// Every `default` a request schema declares is the server's: the same value as
+/// `/v1/methods`' defaults, and the same answer as the field left out.
+#[tokio::test]
+async fn openapi_defaults_are_the_servers() {
+    let s = Server::start().await;
+    let methods: Value = s
+        .client
+        .get(s.url("/v1/methods"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let served = &methods["defaults"];
+    let spec = spec();
+    let schemas = &spec["components"]["schemas"];
+    let check = |schema: &str, property: &str, expected: &Value| {
+        let declared = &schemas[schema]["properties"][property]["default"];
+        assert_eq!(declared, expected, "{schema}.{property}");
+    };
+    for field in ["length", "width", "thickness", "hub_radius", "tip_mass"] {
+        check("Beam", field, &served["beam"][field]);
+    }
+    check(
+        "Material",
+        "gradient_index",
+        &served["material"]["gradient_index"],
+    );
+    for field in ["nu", "hub_ratio", "tip_mass_ratio"] {
+        check("Dimensionless", field, &served["dimensionless"][field]);
+    }
+    for (schema, _) in OPERATIONS.iter().map(|(_, s)| (*s, ())) {
+        let props = schemas[schema]["properties"].as_object().unwrap();
+        for (name, prop) in props {
+            let Some(declared) = prop.get("default") else {
+                continue;
+            };
+            let key = match (schema, name.as_str()) {
+                ("ModeShapesRequest", "mode_shape_stations") => "mode_shapes_endpoint_stations",
+                (_, other) => other,
+            };
+            assert_eq!(declared, &served[key], "{schema}.{name}");
+        }
+        assert!(
+            props
+                .get("mode_shape_stations")
+                .is_none_or(|p| schema == "ModeShapesRequest" || p.get("default").is_none()),
+            "{schema}: a stations default would be sent without mode_shapes"
+        );
+    }
+    let method = &schemas["Method"]["oneOf"];
+    let served_methods = methods["methods"].as_array().unwrap();
+    for variant in method.as_array().unwrap() {
+        let name = variant["properties"]["method"]["const"].as_str().unwrap();
+        let served = served_methods.iter().find(|m| m["method"] == name).unwrap();
+        for (param, prop) in variant["properties"].as_object().unwrap() {
+            if param == "method" {
+                continue;
+            }
+            let p = &served["parameters"][param];
+            assert_eq!(prop["default"], p["default"], "{name}.{param}");
+            assert_eq!(prop["maximum"], p["maximum"], "{name}.{param}");
+            assert_eq!(prop["minimum"], p["minimum"], "{name}.{param}");
+        }
+    }
+    // A default sent explicitly answers as the field left out.
+    let sent = defaults_body(&spec, &schemas["FrequencyRequest"]);
+    let (_, with) = s.post("/v1/frequencies", &sent).await;
+    let (_, without) = s.post("/v1/frequencies", &json!({})).await;
+    assert_eq!(without_cache(with), without_cache(without));
+}
+
+/// `Limits` is the one list: `/v1/methods` serves it, `openapi.yaml` declares each limit with
+/// its default and names the same in its request schemas' bounds.
+#[tokio::test]
+async fn every_limit_is_served_and_declared_with_its_value() {
+    let s = Server::start().await;
+    let methods: Value = s
+        .client
+        .get(s.url("/v1/methods"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let limits = serde_json::to_value(Limits::default()).unwrap();
+    assert_eq!(methods["limits"], limits);
+    let spec = spec();
+    let declared = &spec["components"]["schemas"]["MethodsResponse"]["properties"]["limits"];
+    let names: Vec<&String> = limits.as_object().unwrap().keys().collect();
+    let required: Vec<String> = declared["required"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        names,
+        required.iter().collect::<Vec<_>>(),
+        "openapi.yaml's list of limits"
+    );
+    for (name, value) in limits.as_object().unwrap() {
+        let d = &declared["properties"][name]["default"];
+        assert_eq!(d.as_f64(), value.as_f64(), "{name}");
+    }
+    let schemas = &spec["components"]["schemas"];
+    let l = Limits::default();
+    for schema in [
+        "FrequencyRequest",
+        "CampbellRequest",
+        "SweepRequest",
+        "ModeShapesRequest",
+    ] {
+        let p = &schemas[schema]["properties"];
+        assert_eq!(
+            p["num_frequencies"]["maximum"],
+            json!(l.max_num_frequencies)
+        );
+        assert_eq!(
+            p["mode_shape_stations"]["maximum"],
+            json!(l.max_mode_shape_stations)
+        );
+        assert_eq!(p["methods"]["maxItems"], json!(l.max_methods));
+    }
+    assert_eq!(
+        schemas["SpeedList"]["maxItems"],
+        json!(l.max_speeds),
+        "SpeedList"
+    );
+    let readme = include_str!("../../README.md");
+    for (name, value) in [
+        ("speeds per request", l.max_speeds.to_string()),
+        ("frequencies per speed", l.max_num_frequencies.to_string()),
+        ("methods per request", l.max_methods.to_string()),
+    ] {
+        let line = readme
+            .lines()
+            .find(|line| line.contains(name))
+            .unwrap_or_else(|| panic!("README has no limit line {name}"));
+        assert!(line.contains(&value), "README: {line}");
+    }
+}
+
+#[tokio::test]
+async fn accept_q_values_vary_and_cors() {
+    let s = Server::start().await;
+    let post = |accept: &'static str| {
+        s.client
+            .post(s.url("/v1/frequencies"))
+            .header("accept", accept)
+            .json(&json!({"speed_ratios": [1]}))
+            .send()
+    };
+    let refused = post("text/csv;q=0").await.unwrap();
+    assert_eq!(refused.status(), 406);
+    let json_preferred = post("text/csv;q=0.5, application/json").await.unwrap();
+    assert_eq!(json_preferred.headers()["content-type"], "application/json");
+    assert_eq!(json_preferred.headers()["vary"], "accept");
+    let csv = post("application/json;q=0.1, text/csv").await.unwrap();
+    assert!(
+        csv.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
+    let preflight = s
+        .client
+        .request(reqwest::Method::OPTIONS, s.url("/v1/frequencies"))
+        .header("origin", "https://example.org")
+        .header("access-control-request-method", "POST")
+        .header("access-control-request-headers", "content-type")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(preflight.status(), 200);
+    assert_eq!(preflight.headers()["access-control-allow-origin"], "*");
+    let cross = s
+        .client
+        .post(s.url("/v1/frequencies"))
+        .header("origin", "https://example.org")
+        .json(&json!({}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(cross.headers()["access-control-allow-origin"], "*");
+}
+
+#[tokio::test]
+async fn metrics_have_help_lines_and_one_meaning_per_label() {
+    let s = Server::start().await;
+    s.post("/v1/frequencies", &json!({})).await;
+    let text = s
+        .client
+        .get(s.url("/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for series in [
+        "spinmodes_http_requests_total",
+        "spinmodes_http_request_duration_seconds",
+        "spinmodes_cache_misses_total",
+        "spinmodes_solve_seconds",
+    ] {
+        assert!(
+            text.contains(&format!("# HELP {series} ")),
+            "{series}: {text}"
+        );
+    }
+    assert!(
+        !text.contains("method=\"fem\""),
+        "`method` is the HTTP verb only"
+    );
+    assert!(text.contains("discretization=\"fem\""), "{text}");
+}
+
+#[tokio::test]
+async fn speeds_are_echoed_as_sent() {
+    let s = Server::start().await;
+    let (status, body) = s.post("/v1/frequencies", &json!({"rpm": [300, 7.3]})).await;
+    assert_eq!(status, 200);
+    let row = &body["tables"][0]["rows"][0];
+    assert_eq!(row["rpm"], json!(300.0), "{row}");
+    assert_eq!(body["tables"][0]["rows"][1]["rpm"], json!(7.3));
+    let (_, body) = s
+        .post("/v1/frequencies", &json!({"angular_speeds": [0.3]}))
+        .await;
+    assert_eq!(body["tables"][0]["rows"][0]["angular_speed"], json!(0.3));
+}
+
+#[tokio::test]
+async fn mode_shapes_refuse_axes_and_say_what_their_scaling_is() {
+    let s = Server::start().await;
+    let (status, problem) = s
+        .post("/v1/mode-shapes", &json!({"axes": {"frequency": "hz"}}))
+        .await;
+    assert_eq!(status, 422);
+    assert_eq!(problem["pointer"], "/axes");
+    let (status, body) = s
+        .post("/v1/mode-shapes", &json!({"speed_ratios": [5]}))
+        .await;
+    assert_eq!(status, 200);
+    let units = body["units"]["mode_shapes"].as_str().unwrap();
+    assert!(
+        units.contains("w/w(L)") && !units.contains("mass-normalised"),
+        "{units}"
+    );
+}
+
+/// Parses CSV text as pandas would (RFC 4180): header and records.
+fn read_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    let header = reader.headers().unwrap().iter().map(String::from).collect();
+    let records = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(String::from).collect())
+        .collect();
+    (header, records)
+}
+
+fn column(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+}
+
+#[tokio::test]
+async fn csv_forms_carry_what_the_json_carries_in_plain_numbers() {
+    let s = Server::start().await;
+    // The transient: as many fields per line as the header names, foreshortening included.
+    let body = json!({"methods": [{"method": "fem", "elements": 4}], "samples": 11,
+                      "models": ["first_order"], "spin_up": {"duration": 2}});
+    let (_, _, text) = s.post_accept("/v1/transient", "text/csv", &body).await;
+    let (_, json_body) = s.post("/v1/transient", &body).await;
+    let (header, records) = read_csv(&text);
+    assert_eq!(header.len(), 7);
+    let fs = column(&header, "tip_foreshortening [m]");
+    for (record, expected) in records.iter().zip(
+        json_body["histories"][0]["tip_foreshortening"]
+            .as_array()
+            .unwrap(),
+    ) {
+        assert_eq!(record.len(), header.len());
+        assert_eq!(
+            record[fs].parse::<f64>().unwrap(),
+            expected.as_f64().unwrap()
+        );
+    }
+    // Frequencies with a reference: deviations per mode; numbers plain where short.
+    let body = json!({"reference": true, "speed_ratios": [1, 5], "num_frequencies": 2});
+    let (_, _, text) = s.post_accept("/v1/frequencies", "text/csv", &body).await;
+    let (_, json_body) = s.post("/v1/frequencies", &body).await;
+    assert!(
+        !text.contains("e0"),
+        "scientific where plain is short: {text}"
+    );
+    let (header, records) = read_csv(&text);
+    let dev = column(&header, "deviation_2 [-]");
+    let pim = &json_body["tables"][2]["rows"][1];
+    let line = records
+        .iter()
+        .filter(|r| r[0] == "pim")
+        .nth(1)
+        .expect("a pim line per speed");
+    assert_eq!(
+        line[dev].parse::<f64>().unwrap(),
+        pim["deviations"][1].as_f64().unwrap()
+    );
+    assert_eq!(records.iter().filter(|r| r[0] == "reference").count(), 2);
+    // The coupled model: mode types and axial fractions.
+    let body = json!({"coupling": "axial_bending", "angular_speeds": [0, 10],
+                      "methods": [{"method": "fem", "elements": 6}], "num_frequencies": 3});
+    let (_, _, text) = s.post_accept("/v1/frequencies", "text/csv", &body).await;
+    let (_, json_body) = s.post("/v1/frequencies", &body).await;
+    let (header, records) = read_csv(&text);
+    let types = column(&header, "mode_type_3 [axial|bending]");
+    assert_eq!(
+        json!(records[1][types]),
+        json_body["tables"][0]["rows"][1]["mode_types"][2]
+    );
+    // Campbell crossings as a CSV of their own.
+    let body = json!({"excitation_orders": [1, 2], "bending": "flapwise",
+                      "methods": [{"method": "fem", "elements": 6}]});
+    let r = s
+        .client
+        .post(s.url("/v1/campbell?table=crossings"))
+        .header("accept", "text/csv")
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let (header, records) = read_csv(&r.text().await.unwrap());
+    let (_, json_body) = s.post("/v1/campbell", &body).await;
+    let crossings: Vec<&Value> = json_body["excitation"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|e| e["crossings"].as_array().unwrap())
+        .collect();
+    assert!(!crossings.is_empty());
+    assert_eq!(records.len(), crossings.len());
+    let g = column(&header, "speed_ratio [-]");
+    for (record, c) in records.iter().zip(crossings) {
+        assert_eq!(
+            record[g].parse::<f64>().unwrap(),
+            c["speed_ratio"].as_f64().unwrap()
+        );
+    }
+}
+
+#[test]
+fn the_cli_prints_physical_units_beside_the_dimensionless_ones() {
+    use std::io::Write;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_spinmodes"))
+        .args(["solve", "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(br#"{"angular_speeds": [0, 10], "num_frequencies": 2}"#)
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("ω1 rad/s") && text.contains("f1 Hz"),
+        "{text}"
+    );
+    // The first mode at rest of the paper's beam: ω̄ = 3.516 sqrt(ν), f = ω̄ / (2π T).
+    let line = text.lines().find(|l| l.contains("0.0000")).unwrap();
+    let hz: f64 = line.split_whitespace().nth(5).unwrap().parse().unwrap();
+    let omega_bar: f64 = line.split_whitespace().nth(3).unwrap().parse().unwrap();
+    let t = 0.851_5;
+    assert!(
+        (hz - omega_bar / (std::f64::consts::TAU * t)).abs() < 1e-3 * hz,
+        "{line}"
+    );
+}

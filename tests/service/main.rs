@@ -1,0 +1,10 @@
+//! The HTTP service's tests, in one crate: the real server on loopback, driven as its users
+//! drive it, with bodies validated against `openapi.yaml`.
+
+mod api;
+mod contract;
+mod hostile;
+mod overload;
+mod server;
+mod shutdown;
+mod views;
