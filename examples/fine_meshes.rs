@@ -1,7 +1,7 @@
 //! Fine-mesh figures for `bench/README.md` (issue 7): time and accuracy of the banded path.
 //!
 //! `cargo run --release --example fine_meshes` prints JSON lines: first the converged values
-//! (strong-form shooting, `MODEL.md` §8) for chordwise `γ = 10`, `ν = 1`, no hub, no tip mass
+//! (strong-form shooting, `docs/model.md` §8) for chordwise `γ = 10`, `ν = 1`, no hub, no tip mass
 //! (fed to `bench/scipy_baseline.py fine`), then per mesh the time to prepare, to solve one
 //! speed and to solve the 7 paper speeds (lowest 5), and the worst relative frequency error.
 

@@ -1,4 +1,4 @@
-//! Assembly of the dimensionless matrices of `MODEL.md` §2 and §5 from any [`Basis`]:
+//! Assembly of the dimensionless matrices of `docs/model.md` §2 and §5 from any [`Basis`]:
 //! `M̄ = ∫ΨᵀΨ`, `K̄ = ∫Ψ''ᵀΨ''`, `C̄₀ = ∫(1-β)Ψ'ᵀΨ'`, `C̄₁ = ∫(1-β²)/2 Ψ'ᵀΨ'`,
 //! `Ḡ = ∫Ψ'ᵀΨ'` and the tip row `e = Ψ(1)`. They depend on the discretisation only, not on
 //! `ν`, `γ`, `δ` or `μ`, so they are assembled once and combined per speed.
@@ -73,7 +73,7 @@ pub fn assemble(basis: &dyn Basis) -> Assembled {
     }
 }
 
-/// `e = Ψ(1)` as a dense row (`MODEL.md` §5).
+/// `e = Ψ(1)` as a dense row (`docs/model.md` §5).
 pub fn tip_row(basis: &dyn Basis) -> Vec<f64> {
     let mut shapes = ShapeValues::default();
     basis.evaluate(1.0, &mut shapes);

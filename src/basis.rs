@@ -1,4 +1,4 @@
-//! What a discretisation is (`MODEL.md` §3): a set of generalised coordinates whose shape
+//! What a discretisation is (`docs/model.md` §3): a set of generalised coordinates whose shape
 //! functions, with first and second derivatives, can be evaluated at any point of the beam,
 //! and a list of integration points that integrate its matrices. Assembly, the solver, tip terms
 //! and mode-shape sampling are written once against [`Basis`], for all three methods.
@@ -52,7 +52,7 @@ impl ShapeValues {
     }
 }
 
-/// A transverse discretisation of the clamped–free beam on `β ∈ [0, 1]` (`MODEL.md` §3).
+/// A transverse discretisation of the clamped–free beam on `β ∈ [0, 1]` (`docs/model.md` §3).
 pub trait Basis: Send + Sync {
     /// Number of generalised coordinates after the clamped root is applied.
     fn dofs(&self) -> usize;

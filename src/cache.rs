@@ -1,4 +1,4 @@
-//! The bounded, concurrent cache of assembled and Cholesky-reduced systems (`MODEL.md` §2:
+//! The bounded, concurrent cache of assembled and Cholesky-reduced systems (`docs/model.md` §2:
 //! assembled matrices depend on the discretisation only; the reduction on `μ` as well).
 //!
 //! Keyed by discretisation and tip mass ratio; weighed by bytes; concurrent requests for the

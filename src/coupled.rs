@@ -1,4 +1,4 @@
-//! Coupled axial–bending modes at constant speed (`MODEL.md` §9), in physical units.
+//! Coupled axial–bending modes at constant speed (`docs/model.md` §9), in physical units.
 //!
 //! With `q = (A, B)` (axial, chordwise bending coefficients):
 //! `M q̈ + G q̇ + K q = 0`, `M = diag(M_1, M_2)`, `G = [[0, −2Ω M_3], [2Ω M_3ᵀ, 0]]`,
@@ -25,7 +25,7 @@ use crate::solve::congruence;
 /// Which model of the rotating beam to solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Coupling {
-    /// Transverse only, the paper's modal model (`MODEL.md` §2).
+    /// Transverse only, the paper's modal model (`docs/model.md` §2).
     #[default]
     Bending,
     /// Axial and bending DOFs coupled by `K_2`, no Coriolis term.
@@ -54,7 +54,7 @@ pub struct CoupledMode {
     pub axial_fraction: f64,
 }
 
-/// The equations of motion under a prescribed rotation `θ(t)` (`MODEL.md` §9):
+/// The equations of motion under a prescribed rotation `θ(t)` (`docs/model.md` §9):
 /// `M q̈ + θ̇ G_1 q̇ + (K_0 + θ̇² K_c + θ̈ K_a) q = θ̇² f_s + θ̈ f_a`.
 #[derive(Debug, Clone)]
 pub struct TransientParts {
@@ -78,7 +78,7 @@ pub struct TransientParts {
     pub tip_transverse: Vec<f64>,
 }
 
-/// The matrices of `MODEL.md` §9 for one discretisation, beam and material (physical units).
+/// The matrices of `docs/model.md` §9 for one discretisation, beam and material (physical units).
 #[derive(Debug, Clone)]
 pub struct CoupledSystem {
     axial_dofs: usize,
@@ -133,7 +133,7 @@ impl CoupledSystem {
         if beam.tip_mass != 0.0 {
             return Err(ModelError::invalid(
                 "tip_mass",
-                "the coupled axial-bending model (MODEL.md §9) has no tip mass; use coupling \"bending\"",
+                "the coupled axial-bending model (docs/model.md §9) has no tip mass; use coupling \"bending\"",
             ));
         }
         let transverse = discretization.build()?;
@@ -240,7 +240,7 @@ impl CoupledSystem {
         self.axial_dofs
     }
 
-    /// The transient's constant parts (`MODEL.md` §9, prescribed rotation): `M`, `K_0`
+    /// The transient's constant parts (`docs/model.md` §9, prescribed rotation): `M`, `K_0`
     /// (`θ̇ = 0`), `K_c` (per `θ̇²`; `C` dropped for the zero-order model), `K_a` (per `θ̈`),
     /// `G_1` (per `θ̇`), the loads per `θ̇²` and per `θ̈`, and the tip rows, all over
     /// `q = (A, B)`.

@@ -5,7 +5,7 @@ use thiserror::Error;
 
 /// An input the model cannot accept, or a numerical breakdown it detected.
 ///
-/// `field` names the quantity in the vocabulary of `MODEL.md` (for example `gradient_index`,
+/// `field` names the quantity in the vocabulary of `docs/model.md` (for example `gradient_index`,
 /// `support_nodes`); the HTTP layer maps it onto the request's JSON pointer.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
@@ -18,7 +18,7 @@ pub enum ModelError {
         reason: String,
     },
     /// The (tip-mass augmented) mass matrix is not positive definite, so the generalised
-    /// eigenproblem of `MODEL.md` section 2 cannot be reduced by Cholesky.
+    /// eigenproblem of `docs/model.md` section 2 cannot be reduced by Cholesky.
     #[error("mass matrix is not positive definite: {0}")]
     MassNotPositiveDefinite(String),
     /// The eigen-solver failed to converge.
@@ -36,7 +36,7 @@ impl ModelError {
     }
 }
 
-/// Checks that `value` is finite and strictly positive (`MODEL.md` section 1 sizes and moduli).
+/// Checks that `value` is finite and strictly positive (`docs/model.md` section 1 sizes and moduli).
 pub(crate) fn require_positive(field: &'static str, value: f64) -> Result<(), ModelError> {
     if !value.is_finite() {
         return Err(ModelError::invalid(

@@ -1,7 +1,7 @@
 //! # spinmodes
 //!
 //! Natural frequencies of a rotating functionally graded cantilever on a hub, by the assumed
-//! mode method, finite elements and the point interpolation method, following `MODEL.md`
+//! mode method, finite elements and the point interpolation method, following `docs/model.md`
 //! (in the project's `shared/` folder). The library knows nothing of HTTP; the server and CLI
 //! call the same functions.
 //!

@@ -1,5 +1,5 @@
 //! Functionally graded material: the power-law profile through the thickness and the section
-//! integrals of `MODEL.md` section 1, with the dimensionless groups `ν`, `T` of section 2.
+//! integrals of `docs/model.md` section 1, with the dimensionless groups `ν`, `T` of section 2.
 
 use crate::error::{ModelError, require_non_negative, require_positive};
 
@@ -12,13 +12,13 @@ pub struct Constituent {
     pub density: f64,
 }
 
-/// A ceramic–metal FGM with power-law grading, `MODEL.md` section 1:
+/// A ceramic–metal FGM with power-law grading, `docs/model.md` section 1:
 /// `E(y) = (E_h - E_t) ((2y + h)/2h)^N + E_t`, likewise `ρ(y)`; ceramic on top (`y = h/2`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GradedMaterial {
-    /// Ceramic face (subscript `h` in `MODEL.md`).
+    /// Ceramic face (subscript `h` in `docs/model.md`).
     pub ceramic: Constituent,
-    /// Metal face (subscript `t` in `MODEL.md`).
+    /// Metal face (subscript `t` in `docs/model.md`).
     pub metal: Constituent,
     /// Gradient index `N ≥ 0`; `N = 0` is all ceramic, `N → ∞` all metal.
     pub gradient_index: f64,
@@ -59,19 +59,19 @@ impl GradedMaterial {
         })
     }
 
-    /// Young's modulus at height `y ∈ [-h/2, h/2]` of a section of thickness `h` (`MODEL.md` §1).
+    /// Young's modulus at height `y ∈ [-h/2, h/2]` of a section of thickness `h` (`docs/model.md` §1).
     pub fn youngs_modulus_at(&self, y: f64, thickness: f64) -> f64 {
         let t = grading_fraction(y, thickness, self.gradient_index);
         (self.ceramic.youngs_modulus - self.metal.youngs_modulus) * t + self.metal.youngs_modulus
     }
 
-    /// Density at height `y ∈ [-h/2, h/2]` of a section of thickness `h` (`MODEL.md` §1).
+    /// Density at height `y ∈ [-h/2, h/2]` of a section of thickness `h` (`docs/model.md` §1).
     pub fn density_at(&self, y: f64, thickness: f64) -> f64 {
         let t = grading_fraction(y, thickness, self.gradient_index);
         (self.ceramic.density - self.metal.density) * t + self.metal.density
     }
 
-    /// Section properties per unit width for thickness `h`, closed forms of `MODEL.md` §1.
+    /// Section properties per unit width for thickness `h`, closed forms of `docs/model.md` §1.
     pub fn section(&self, thickness: f64) -> SectionProperties {
         let n = self.gradient_index;
         let h = thickness;
@@ -86,7 +86,7 @@ impl GradedMaterial {
         }
     }
 
-    /// Stiffness-to-mass ratio against the all-metal beam, `MODEL.md` §2:
+    /// Stiffness-to-mass ratio against the all-metal beam, `docs/model.md` §2:
     /// `ν = 3(φ - 1)(N² + N + 2)/((N + ϕ)(N + 2)(N + 3)) + (N + 1)/(N + ϕ)`,
     /// with `φ = E_h/E_t`, `ϕ = ρ_h/ρ_t`. Independent of the thickness.
     pub fn nu(&self) -> f64 {
@@ -97,7 +97,7 @@ impl GradedMaterial {
             + (n + 1.0) / (n + phi_rho)
     }
 
-    /// Time scale of the all-metal beam, `T = sqrt(12 ρ_t L⁴ / (E_t h²))` (s), `MODEL.md` §2.
+    /// Time scale of the all-metal beam, `T = sqrt(12 ρ_t L⁴ / (E_t h²))` (s), `docs/model.md` §2.
     pub fn time_scale(&self, length: f64, thickness: f64) -> f64 {
         (12.0 * self.metal.density * length.powi(4)
             / (self.metal.youngs_modulus * thickness * thickness))
@@ -115,7 +115,7 @@ fn grading_fraction(y: f64, thickness: f64, gradient_index: f64) -> f64 {
     }
 }
 
-/// Section integrals per unit width (`MODEL.md` §1): multiply by the width `b` for the beam.
+/// Section integrals per unit width (`docs/model.md` §1): multiply by the width `b` for the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionProperties {
     /// `ρ̄ = (1/h)∫ρ dy` (kg/m³).

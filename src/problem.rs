@@ -1,10 +1,10 @@
-//! The dimensionless modal problem of `MODEL.md` sections 2 and 5: the groups `ν`, `δ`, `μ`
+//! The dimensionless modal problem of `docs/model.md` sections 2 and 5: the groups `ν`, `δ`, `μ`
 //! and the bending plane, and their derivation from a physical beam and material.
 
 use crate::error::{ModelError, require_non_negative, require_positive};
 use crate::material::GradedMaterial;
 
-/// The plane of bending, which sets the softening factor `s` of `MODEL.md` §2.
+/// The plane of bending, which sets the softening factor `s` of `docs/model.md` §2.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Bending {
     /// In the plane of rotation (the paper's case): `s = 1`, centrifugal softening `-γ² M̄`.
@@ -32,7 +32,7 @@ impl Bending {
 }
 
 /// The dimensionless eigenproblem's parameters:
-/// `[ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ - s M̄_μ)] q = λ M̄_μ q` (`MODEL.md` §2, §5).
+/// `[ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ - s M̄_μ)] q = λ M̄_μ q` (`docs/model.md` §2, §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Problem {
     /// Stiffness-to-mass ratio `ν > 0`.
@@ -65,7 +65,7 @@ impl Problem {
     }
 
     /// The centrifugal stiffening coefficient `c(β) = δ(1 - β) + (1 - β²)/2 + μ(δ + 1)` of
-    /// `MODEL.md` §7–8 (the tension at `β` per `γ²`), non-negative on `[0, 1]`.
+    /// `docs/model.md` §7–8 (the tension at `β` per `γ²`), non-negative on `[0, 1]`.
     pub fn tension(&self, beta: f64) -> f64 {
         self.hub_ratio * (1.0 - beta)
             + 0.5 * (1.0 - beta * beta)
@@ -73,7 +73,7 @@ impl Problem {
     }
 }
 
-/// A physical cantilever on a hub, SI units (`MODEL.md` §1, §5).
+/// A physical cantilever on a hub, SI units (`docs/model.md` §1, §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Beam {
     /// Length `L` (m).
@@ -128,7 +128,7 @@ pub struct Scaled {
 
 impl Scaled {
     /// Reduces a beam and material to `ν`, `δ = R/L`, `μ = m_tip/(ρ̄ b h L)` and `T`
-    /// (`MODEL.md` §2, §5).
+    /// (`docs/model.md` §2, §5).
     pub fn from_physical(
         beam: &Beam,
         material: &GradedMaterial,

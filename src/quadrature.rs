@@ -1,5 +1,5 @@
 //! Gauss–Legendre quadrature: nodes and weights on `[-1, 1]`, mapped to cells of `[0, 1]`.
-//! Used by every discretisation to name its integration points (`MODEL.md` §3).
+//! Used by every discretisation to name its integration points (`docs/model.md` §3).
 
 /// An integration point on the beam: position `β ∈ [0, 1]` and weight.
 #[derive(Debug, Clone, Copy, PartialEq)]

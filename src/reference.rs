@@ -1,6 +1,6 @@
 //! A converged reference for any problem: PIM (4 support nodes, 4 Gauss points) refined by
 //! doubling the intervals until the requested frequencies change by less than `1e-9`
-//! relative, each mesh solved by the factored formulation of `MODEL.md` §7 so that round-off
+//! relative, each mesh solved by the factored formulation of `docs/model.md` §7 so that round-off
 //! (about 1e-12 here) does not stop the refinement. Measured against the strong form (§8):
 //! 1e-12 to 1e-13 at 81 nodes for moderate speeds, 4e-8 at γ = 50 with a hub and tip mass.
 

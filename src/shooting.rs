@@ -1,4 +1,4 @@
-//! The strong form of `MODEL.md` §8, solved by shooting: an independent route to converged
+//! The strong form of `docs/model.md` §8, solved by shooting: an independent route to converged
 //! eigenvalues that shares no code with the discretisations (no basis, no assembly).
 //!
 //! `ν w'''' - γ² (c(β) w')' - s γ² w = λ w`, `w(0) = w'(0) = 0`, `w''(1) = 0`,

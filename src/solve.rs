@@ -1,11 +1,11 @@
-//! The eigen-solver for the dimensionless problem of `MODEL.md` §2 and §5,
+//! The eigen-solver for the dimensionless problem of `docs/model.md` §2 and §5,
 //!
 //! `[ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ - s M̄_μ)] q = λ M̄_μ q`,  `M̄_μ = M̄ + μ eᵀe`.
 //!
 //! [`ModalSystem`] factors `M̄_μ = L Lᵀ` once and keeps the transformed matrices
 //! `L⁻¹ K̄ L⁻ᵀ`, `L⁻¹ C̄₀ L⁻ᵀ`, …, so that each speed costs one linear combination and one
 //! symmetric eigen-solve. The chordwise softening is a multiple of `M̄_μ`, so it is applied
-//! exactly as a shift of the eigenvalues, `λ = λ_flap - s γ²` (`MODEL.md` §7).
+//! exactly as a shift of the eigenvalues, `λ = λ_flap - s γ²` (`docs/model.md` §7).
 
 pub mod banded;
 pub mod factored;

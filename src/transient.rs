@@ -1,4 +1,4 @@
-//! The spin-up transient of `MODEL.md` §9 (the paper's §3.3): the beam driven along the
+//! The spin-up transient of `docs/model.md` §9 (the paper's §3.3): the beam driven along the
 //! smooth profile `θ̇(t) = Ω_s t/T_s − (Ω_s/2π) sin(2π t/T_s)` (then `θ̇ = Ω_s`), the tip
 //! followed in time, first-order model (geometric stiffening `C` kept) or zero-order (dropped).
 //!
@@ -20,7 +20,7 @@ use crate::error::ModelError;
 /// Spectral radius at infinite frequency of the generalized-α method.
 pub const RHO_INFINITY: f64 = 0.8;
 
-/// The prescribed spin-up (`MODEL.md` §9, the paper's eq. 80 corrected).
+/// The prescribed spin-up (`docs/model.md` §9, the paper's eq. 80 corrected).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpinUp {
     /// `Ω_s` (rad/s).
@@ -73,7 +73,7 @@ impl Model {
 }
 
 /// The first chordwise bending frequency at rest, `3.516 sqrt(E_3 b / (ρ̄bh L⁴))` (rad/s):
-/// the speed above which the zero-order model diverges (`MODEL.md` §9).
+/// the speed above which the zero-order model diverges (`docs/model.md` §9).
 pub fn first_chordwise_frequency_at_rest(
     beam: &crate::problem::Beam,
     material: &crate::material::GradedMaterial,

@@ -221,7 +221,7 @@ pub struct ReferenceTable {
     pub rows: Vec<Row>,
 }
 
-/// The dimensionless groups of `MODEL.md` §2 and §5.
+/// The dimensionless groups of `docs/model.md` §2 and §5.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Parameters {
     /// `ν`.
@@ -235,7 +235,7 @@ pub struct Parameters {
     pub tip_mass_ratio: f64,
     /// `"chordwise"` or `"flapwise"`.
     pub bending: &'static str,
-    /// `"bending"`, `"axial_bending"` or `"gyroscopic"` (`MODEL.md` §9).
+    /// `"bending"`, `"axial_bending"` or `"gyroscopic"` (`docs/model.md` §9).
     pub coupling: &'static str,
     /// `N`, for physical requests.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -1,4 +1,4 @@
-//! Assumed mode method (`MODEL.md` §3): the first `n` clamped–free Euler–Bernoulli modes
+//! Assumed mode method (`docs/model.md` §3): the first `n` clamped–free Euler–Bernoulli modes
 //! `ψ_i(β) = cosh λ_iβ - cos λ_iβ - σ_i (sinh λ_iβ - sin λ_iβ)`, `cos λ_i cosh λ_i = -1`.
 
 use crate::basis::{Basis, Discretization, ShapeValues};

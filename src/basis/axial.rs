@@ -1,4 +1,4 @@
-//! Axial discretisations beside the transverse ones (`MODEL.md` §9): `w_1 = Φ_x(x) A(t)`,
+//! Axial discretisations beside the transverse ones (`docs/model.md` §9): `w_1 = Φ_x(x) A(t)`,
 //! clamped root `w_1(0) = 0`. Each shares its transverse partner's mesh, nodes and
 //! integration points, so the coupling integrals `∫ Φ_x' Φ_y''` use one quadrature.
 //!

@@ -1,4 +1,4 @@
-//! Finite elements (`MODEL.md` §3): a uniform mesh of Hermite-cubic beam elements with nodal
+//! Finite elements (`docs/model.md` §3): a uniform mesh of Hermite-cubic beam elements with nodal
 //! DOFs `(w, w')`; the clamped root node is removed, leaving `2 n_e` DOFs.
 
 use crate::basis::{Basis, Discretization, ShapeValues};

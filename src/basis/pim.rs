@@ -1,4 +1,4 @@
-//! Point interpolation method (`MODEL.md` §3): `n` uniform nodes carrying `(w, w')`; at each point
+//! Point interpolation method (`docs/model.md` §3): `n` uniform nodes carrying `(w, w')`; at each point
 //! the `n_s` nearest nodes interpolate the deflection by a complete polynomial of degree
 //! `2 n_s - 1` through their values and slopes, `Φ(x) = p(x)ᵀ P_m⁻¹`, with the monomials shifted
 //! to the evaluation point and scaled by the support's half-width so that `P_m` stays well

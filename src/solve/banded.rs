@@ -1,6 +1,6 @@
-//! The banded, factored solver for fine FEM and PIM meshes (`MODEL.md` §7).
+//! The banded, factored solver for fine FEM and PIM meshes (`docs/model.md` §7).
 //!
-//! The flapwise stiffness is never formed. At each speed the factor `F` of `MODEL.md` §7 (rows
+//! The flapwise stiffness is never formed. At each speed the factor `F` of `docs/model.md` §7 (rows
 //! `sqrt(w ν) Ψ''(β)` and `sqrt(w γ² c(β)) Ψ'(β)` per integration point) is reduced to its
 //! banded triangular factor `R` (`FᵀF = RᵀR`) by Givens rotations, row by row; the mass is
 //! factored once, `M̄_μ = L Lᵀ`, in band form. The lowest modes are the largest eigenvalues
@@ -97,7 +97,7 @@ pub struct BandedSystem {
     lower: Vec<f64>,
     /// `R_K` with `K̄ = R_Kᵀ R_K`: the bending rows `sqrt(w) Ψ''` factored once.
     bending_factor: Vec<f64>,
-    /// `e = Ψ(1)` on its window: the tip deflection row (`MODEL.md` §5).
+    /// `e = Ψ(1)` on its window: the tip deflection row (`docs/model.md` §5).
     tip_first: usize,
     tip_value: Vec<f64>,
 }
@@ -286,7 +286,7 @@ impl BandedSystem {
     }
 
     /// `‖F q‖²`, evaluated point by point from the tabulated shape functions (the Rayleigh
-    /// numerator of `MODEL.md` §7; `c(β)` carries the tip mass's stiffening `μ(δ + 1)`).
+    /// numerator of `docs/model.md` §7; `c(β)` carries the tip mass's stiffening `μ(δ + 1)`).
     fn factor_norm_squared(&self, problem: &Problem, gamma: f64, q: &[f64]) -> f64 {
         let p = &self.points;
         let width = p.width;

@@ -1,4 +1,4 @@
-//! The factored formulation of `MODEL.md` §7: the flapwise stiffness is a sum of squares over
+//! The factored formulation of `docs/model.md` §7: the flapwise stiffness is a sum of squares over
 //! the quadrature points, `ν K̄ + γ² C̄ = FᵀF`, with rows `sqrt(w ν) Ψ''(β)` and
 //! `sqrt(w γ² c(β)) Ψ'(β)` per integration point. With `M̄_μ = L Lᵀ` the flapwise eigenvalues are
 //! the squared singular values of `B = F L⁻ᵀ`, computed without ever forming `FᵀF`, so the

@@ -1,4 +1,4 @@
-//! Eigenvalues of the small dense reduced operators of [`super::ModalSystem`] (`MODEL.md` §7,
+//! Eigenvalues of the small dense reduced operators of [`super::ModalSystem`] (`docs/model.md` §7,
 //! the dense path): Householder reduction to tridiagonal form, then the implicit QL iteration
 //! with Wilkinson shifts, eigenvalues only.
 //!

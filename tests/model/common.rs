@@ -3,7 +3,7 @@
 
 use spinmodes::{Bending, Discretization, Problem, SolveOptions, natural_frequencies};
 
-/// `λ_i²` of the non-rotating cantilever (`MODEL.md` §4), `ν = 1`.
+/// `λ_i²` of the non-rotating cantilever (`docs/model.md` §4), `ν = 1`.
 pub const NON_ROTATING: [f64; 5] = [3.516015, 22.034492, 61.697214, 120.901916, 199.859530];
 
 pub fn problem(nu: f64, hub_ratio: f64, tip_mass_ratio: f64, bending: Bending) -> Problem {
@@ -23,7 +23,7 @@ pub fn frequencies(d: Discretization, p: &Problem, speeds: &[f64], k: usize) -> 
         .collect()
 }
 
-/// `ω̄` of the strong form by shooting (`MODEL.md` §8).
+/// `ω̄` of the strong form by shooting (`docs/model.md` §8).
 pub fn exact(p: &Problem, speed: f64, k: usize) -> Vec<f64> {
     spinmodes::shooting::strong_form_eigenvalues(p, speed, k)
         .into_iter()

@@ -1,4 +1,4 @@
-//! Coupled axial–bending modes (`MODEL.md` §9, issue 6 item 2): the homogeneous beam decouples,
+//! Coupled axial–bending modes (`docs/model.md` §9, issue 6 item 2): the homogeneous beam decouples,
 //! static condensation is the zero-axial-inertia limit, the gyroscopic spectrum comes in ±iω
 //! pairs and meets the axial-bending one as Ω → 0, and grading lowers the paper's fundamental
 //! by the measured 1–3 %.
@@ -167,7 +167,7 @@ fn gyroscopic_frequencies_come_in_pairs_and_meet_axial_bending_as_speed_vanishes
 
 #[test]
 fn grading_lowers_the_paper_fundamental_by_one_to_three_percent() {
-    // MODEL.md §9, measured: keeping K_2 lowers the first chordwise frequency at rest by 1.2 %
+    // docs/model.md §9, measured: keeping K_2 lowers the first chordwise frequency at rest by 1.2 %
     // (N = 0.5) to 2.8 % (N = 2).
     let d = Discretization::Fem { elements: 20 };
     for (n, expected) in [(0.5, 0.012), (2.0, 0.028)] {

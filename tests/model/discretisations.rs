@@ -1,4 +1,4 @@
-//! Identities and qualitative facts of the three discretisations (`MODEL.md` §3–5, §7).
+//! Identities and qualitative facts of the three discretisations (`docs/model.md` §3–5, §7).
 
 use crate::common::*;
 use faer::{Mat, Side};
@@ -173,7 +173,7 @@ fn pim_with_two_support_nodes_is_fem() {
             }
         }
         if nodes <= 11 {
-            // Frequencies too, while the dense solve's round-off is below 1e-10 (MODEL.md §7).
+            // Frequencies too, while the dense solve's round-off is below 1e-10 (docs/model.md §7).
             let prob = problem(1.3, 0.2, 0.1, Bending::Chordwise);
             let fp = frequencies(p, &prob, &[0.0, 4.0, 12.0], 2 * (nodes - 1));
             let ff = frequencies(fem(nodes - 1), &prob, &[0.0, 4.0, 12.0], 2 * (nodes - 1));

@@ -1,7 +1,7 @@
-//! Fine meshes stay accurate (issue 7, `MODEL.md` §7): FEM and PIM refined from 10 elements to
+//! Fine meshes stay accurate (issue 7, `docs/model.md` §7): FEM and PIM refined from 10 elements to
 //! the largest mesh the service allows (20,000 DOFs), chordwise and flapwise, with a hub and a
 //! tip mass, against converged values computed independently by the strong-form shooting
-//! method of `MODEL.md` §8 (no shared code path with the discretisations). The banded factored
+//! method of `docs/model.md` §8 (no shared code path with the discretisations). The banded factored
 //! solver must hold the lowest five within 1e-8 wherever the discretisation error itself is
 //! below that, all the way up; and it must agree with the dense path where both apply.
 

@@ -1,4 +1,4 @@
-//! FGM section properties (`MODEL.md` §1–2): closed forms against independent numerical
+//! FGM section properties (`docs/model.md` §1–2): closed forms against independent numerical
 //! quadrature of `E(y)` and `ρ(y)` over the thickness, and the all-ceramic / all-metal limits.
 
 use spinmodes::material::{GradedMaterial, PAPER_CERAMIC, PAPER_METAL};
@@ -44,7 +44,7 @@ fn closed_forms_match_quadrature_over_the_thickness() {
         } else {
             assert!(rel(s.e2, e2) < 1e-11, "N = {n}: E2 {} vs {e2}", s.e2);
         }
-        // ν is the same group written two ways (MODEL.md §2).
+        // ν is the same group written two ways (docs/model.md §2).
         let nu_from_integrals = 12.0 * s.e3 * PAPER_METAL.density
             / (PAPER_METAL.youngs_modulus * h.powi(3) * s.mean_density);
         assert!(rel(m.nu(), nu_from_integrals) < 1e-13, "N = {n}: ν");

@@ -1,4 +1,4 @@
-//! Published values (`MODEL.md` §4–5): non-rotating cantilever, Wright et al.'s flapwise table,
+//! Published values (`docs/model.md` §4–5): non-rotating cantilever, Wright et al.'s flapwise table,
 //! the paper's Table 1, a tip-mass table; and the strong-form reference against them.
 
 use crate::common::*;
@@ -20,7 +20,7 @@ fn shooting_reproduces_the_non_rotating_roots_and_wright() {
         assert!((w - published).abs() < 1e-6);
     }
     assert!((exact(&p, 10.0, 1)[0] - 11.2023).abs() < 5e-5);
-    // The converged chordwise value MODEL.md §7 quotes for γ = 10, ν = 1.
+    // The converged chordwise value docs/model.md §7 quotes for γ = 10, ν = 1.
     let c = problem(1.0, 0.0, 0.0, Bending::Chordwise);
     assert!((exact(&c, 10.0, 1)[0] - 5.0489748754).abs() < 1e-9);
 }
@@ -41,7 +41,7 @@ fn non_rotating_values_by_each_method_converge_with_sqrt_nu_scaling() {
             .map(|i| spinmodes::basis::amm::clamped_free_root(i).powi(2))
             .collect();
         // PIM converges so fast that past 21 nodes it meets the round-off floor of a solve from
-        // assembled matrices (MODEL.md §7, about 1e-9 here), so its refinement stops there.
+        // assembled matrices (docs/model.md §7, about 1e-9 here), so its refinement stops there.
         type Family = fn(usize) -> Discretization;
         let families: [(Family, [usize; 4]); 2] =
             [(fem, [5, 10, 20, 40]), (|n| pim(n + 1), [3, 5, 10, 20])];
@@ -143,7 +143,7 @@ fn paper_table_1_within_five_hundredths_of_a_percent() {
 
 #[test]
 fn paper_table_1_high_speed_rows_are_below_the_papers_own_equations() {
-    // MODEL.md §4: at γ = 10 and 20 the printed FEM/PIM values are 0.4 % and 2.5 % below what
+    // docs/model.md §4: at γ = 10 and 20 the printed FEM/PIM values are 0.4 % and 2.5 % below what
     // the equations give. Our FEM and PIM agree with the converged strong form instead.
     let p = paper_problem(0.5);
     for (gamma, printed_fem, printed_pim) in [(10.0, 5.8553, 5.8540), (20.0, 7.5431, 7.5400)] {

@@ -1,4 +1,4 @@
-//! The spin-up transient (`MODEL.md` §9, issue 6 items 3–4): steady stretch, on- and
+//! The spin-up transient (`docs/model.md` §9, issue 6 items 3–4): steady stretch, on- and
 //! off-axis equilibria, the zero-order model's divergence, agreement of the discretisations,
 //! the paper's trend with the gradient index, and convergence in the time step.
 
