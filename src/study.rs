@@ -87,6 +87,8 @@ pub enum StudyPart {
     Reference,
     /// A coupled model's solve at some speed.
     Coupling,
+    /// A transient's integration.
+    SpinUp,
 }
 
 /// A study's failure: the part and the library's error.
@@ -268,7 +270,6 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
     let system =
         CoupledSystem::assemble(d, beam, material).map_err(StudyError::at(StudyPart::Method(i)))?;
     let k = study.num_frequencies.min(system.dofs());
-    let scale = t.seconds() * t.seconds();
     let rows = study
         .speeds
         .iter()
@@ -278,7 +279,10 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
                 .map_err(StudyError::at(StudyPart::Coupling))?;
             Ok(ModalRow {
                 speed,
-                eigenvalues: modes.iter().map(|m| m.eigenvalue * scale).collect(),
+                eigenvalues: modes
+                    .iter()
+                    .map(|m| m.eigenvalue * t.seconds() * t.seconds())
+                    .collect(),
                 shapes: None,
                 axial_fractions: Some(modes.iter().map(|m| m.axial_fraction).collect()),
                 deviations: None,

@@ -14,8 +14,12 @@
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 
+use crate::basis::Discretization;
 use crate::coupled::{CoupledSystem, TransientParts};
 use crate::error::ModelError;
+use crate::material::GradedMaterial;
+use crate::problem::Beam;
+use crate::study::{StudyError, StudyPart};
 
 /// Spectral radius at infinite frequency of the generalized-α method.
 pub const RHO_INFINITY: f64 = 0.8;
@@ -253,4 +257,96 @@ pub fn steady_state(
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// A spin-up study: every method simulated under every model along one profile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransientStudy {
+    /// The beam (no tip mass in this model).
+    pub beam: Beam,
+    /// The material.
+    pub material: GradedMaterial,
+    /// The discretisations.
+    pub methods: Vec<Discretization>,
+    /// The speed profile.
+    pub spin_up: SpinUp,
+    /// The models.
+    pub models: Vec<Model>,
+    /// Samples per history (at least 2).
+    pub samples: usize,
+    /// Largest integration step (s).
+    pub max_step: f64,
+}
+
+impl TransientStudy {
+    /// Integration steps per history: each sampling interval in `⌈interval / max_step⌉` steps.
+    pub fn steps(&self) -> f64 {
+        let intervals = self.samples.saturating_sub(1).max(1) as f64;
+        let interval = self.spin_up.duration / intervals;
+        intervals * (interval / self.max_step).ceil().max(1.0)
+    }
+
+    /// `Σ methods × models × steps × (n³/3 + 20 n² + 500)`, `n` the coupled DOFs (at most
+    /// twice the transverse ones): one LU, the right-hand side and the step's fixed cost.
+    pub fn work(&self) -> f64 {
+        let steps = self.steps();
+        self.methods
+            .iter()
+            .map(|m| {
+                let n = 2.0 * m.dofs() as f64;
+                self.models.len() as f64 * steps * (n.powi(3) / 3.0 + 20.0 * n * n + 500.0)
+            })
+            .sum()
+    }
+}
+
+/// One simulated history of a [`TransientStudy`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyHistory {
+    /// The method.
+    pub discretization: Discretization,
+    /// The model.
+    pub model: Model,
+    /// Axial + transverse DOFs.
+    pub dofs: usize,
+    /// The tip history.
+    pub history: History,
+    /// Seconds spent integrating.
+    pub seconds: f64,
+}
+
+/// Assembles each method's coupled system once and simulates it under every model.
+pub fn simulate_study(study: &TransientStudy) -> Result<Vec<StudyHistory>, StudyError> {
+    let mut out = Vec::with_capacity(study.methods.len() * study.models.len());
+    for (i, d) in study.methods.iter().enumerate() {
+        let system = CoupledSystem::assemble(d, &study.beam, &study.material).map_err(|error| {
+            StudyError {
+                part: StudyPart::Method(i),
+                error,
+            }
+        })?;
+        for &model in &study.models {
+            let start = std::time::Instant::now();
+            let history = simulate(
+                &system,
+                study.spin_up,
+                model,
+                study.samples,
+                study.max_step,
+                study.beam.length,
+            )
+            .map_err(|error| StudyError {
+                part: StudyPart::SpinUp,
+                error,
+            })?;
+            out.push(StudyHistory {
+                discretization: *d,
+                model,
+                dofs: system.dofs(),
+                history,
+                seconds: start.elapsed().as_secs_f64(),
+            });
+        }
+    }
+    Ok(out)
 }

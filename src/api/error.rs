@@ -115,6 +115,7 @@ impl From<StudyError> for ApiError {
             StudyPart::Method(i) => format!("/methods/{i}"),
             StudyPart::Reference => "/reference".to_string(),
             StudyPart::Coupling => "/coupling".to_string(),
+            StudyPart::SpinUp => "/spin_up".to_string(),
         };
         Self::from_model(e.error, &pointer)
     }

@@ -1,5 +1,5 @@
 //! `POST /v1/transient` (`docs/model.md` §9, the paper's §3.3): the body, its validation and
-//! limits, into a [`TransientStudy`].
+//! limits, into the library's [`TransientStudy`].
 
 use serde::Deserialize;
 
@@ -9,11 +9,8 @@ use crate::api::inputs::material::MaterialInput;
 use crate::api::inputs::methods::MethodInput;
 use crate::api::inputs::present;
 use crate::api::limits::Limits;
-use crate::basis::Discretization;
-use crate::material::GradedMaterial;
 use crate::objects_only;
-use crate::problem::Beam;
-use crate::transient::{Model, SpinUp};
+use crate::transient::{Model, SpinUp, TransientStudy};
 
 /// Default samples per history.
 pub const DEFAULT_SAMPLES: usize = 401;
@@ -79,25 +76,6 @@ pub enum ModelInput {
     FirstOrder,
     /// Geometric stiffening dropped.
     ZeroOrder,
-}
-
-/// A validated transient request.
-#[derive(Debug, Clone)]
-pub struct TransientStudy {
-    /// The beam.
-    pub beam: Beam,
-    /// The material.
-    pub material: GradedMaterial,
-    /// The discretisations.
-    pub methods: Vec<Discretization>,
-    /// The speed profile.
-    pub spin_up: SpinUp,
-    /// The models.
-    pub models: Vec<Model>,
-    /// Samples per history.
-    pub samples: usize,
-    /// Largest step (s).
-    pub max_step: f64,
 }
 
 fn positive_at_most(pointer: &str, value: f64, max: f64) -> Result<f64, ApiError> {
@@ -235,26 +213,5 @@ impl TransientRequest {
             ));
         }
         Ok(study)
-    }
-}
-
-impl TransientStudy {
-    /// Integration steps per history.
-    pub fn steps(&self) -> f64 {
-        let interval = self.spin_up.duration / (self.samples - 1) as f64;
-        (self.samples - 1) as f64 * (interval / self.max_step).ceil().max(1.0)
-    }
-
-    /// `Σ methods × models × steps × (n³/3 + 20 n² + 500)`, `n` the coupled DOFs: one LU, the
-    /// right-hand side and the step's fixed cost.
-    pub fn work(&self) -> f64 {
-        let steps = self.steps();
-        self.methods
-            .iter()
-            .map(|m| {
-                let n = 2.0 * m.dofs() as f64;
-                self.models.len() as f64 * steps * (n.powi(3) / 3.0 + 20.0 * n * n + 500.0)
-            })
-            .sum()
     }
 }

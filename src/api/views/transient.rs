@@ -4,10 +4,8 @@
 use serde::Serialize;
 
 use crate::api::error::ApiError;
-use crate::api::requests::transient::TransientStudy;
 use crate::api::response::discretization_json;
-use crate::coupled::CoupledSystem;
-use crate::transient::simulate;
+use crate::transient::{TransientStudy, simulate_study};
 
 /// One history in the answer.
 #[derive(Debug, Clone, Serialize)]
@@ -51,41 +49,31 @@ pub struct TransientResponse {
     pub histories: Vec<HistoryOut>,
 }
 
-/// Simulates every method and model of the study.
+/// Simulates every method and model of the study ([`simulate_study`]) and answers.
 pub fn solve(study: &TransientStudy) -> Result<TransientResponse, ApiError> {
-    let mut histories = Vec::new();
-    for (i, d) in study.methods.iter().enumerate() {
-        let system = CoupledSystem::assemble(d, &study.beam, &study.material)
-            .map_err(|e| ApiError::from_model(e, &format!("/methods/{i}")))?;
-        for &model in &study.models {
-            let start = std::time::Instant::now();
-            let h = simulate(
-                &system,
-                study.spin_up,
-                model,
-                study.samples,
-                study.max_step,
-                study.beam.length,
-            )
-            .map_err(|e| ApiError::from_model(e, "/spin_up"))?;
-            crate::api::metrics::record_transient(d.method(), start.elapsed().as_secs_f64());
-            histories.push(HistoryOut {
+    let histories = simulate_study(study)?
+        .into_iter()
+        .map(|h| {
+            let d = h.discretization;
+            crate::api::metrics::record_transient(d.method(), h.seconds);
+            let history = h.history;
+            HistoryOut {
                 method: d.method(),
-                discretization: discretization_json(d),
-                model: model.as_str(),
-                dofs: system.dofs(),
-                step: h.step,
-                steps: h.steps,
-                diverged: h.diverged_at.is_some(),
-                diverged_at: h.diverged_at,
-                time: h.time,
-                tip_axial: h.tip_axial,
-                tip_transverse: h.tip_transverse,
-                tip_transverse_velocity: h.tip_transverse_velocity,
-                tip_foreshortening: h.tip_foreshortening,
-            });
-        }
-    }
+                discretization: discretization_json(&d),
+                model: h.model.as_str(),
+                dofs: h.dofs,
+                step: history.step,
+                steps: history.steps,
+                diverged: history.diverged_at.is_some(),
+                diverged_at: history.diverged_at,
+                time: history.time,
+                tip_axial: history.tip_axial,
+                tip_transverse: history.tip_transverse,
+                tip_transverse_velocity: history.tip_transverse_velocity,
+                tip_foreshortening: history.tip_foreshortening,
+            }
+        })
+        .collect();
     let first = crate::transient::first_chordwise_frequency_at_rest(&study.beam, &study.material);
     Ok(TransientResponse {
         parameters: serde_json::json!({
