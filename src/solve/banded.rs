@@ -171,11 +171,6 @@ impl BandedSystem {
         self.n
     }
 
-    /// Half-bandwidth `b` of `M̄_μ` and of the triangular factor `R`.
-    pub fn half_bandwidth(&self) -> usize {
-        self.b
-    }
-
     /// The tip mass ratio `μ` this system was prepared for.
     pub fn tip_mass_ratio(&self) -> f64 {
         self.tip_mass_ratio

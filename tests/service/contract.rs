@@ -379,11 +379,13 @@ async fn metrics_have_help_lines_and_one_meaning_per_label() {
 #[tokio::test]
 async fn speeds_are_echoed_as_sent() {
     let s = Server::start().await;
-    let (status, body) = s.post("/v1/frequencies", &json!({"rpm": [300, 7.3]})).await;
+    let (status, body) = s
+        .post("/v1/frequencies", &json!({"rpm": [250, 300, 7.3]}))
+        .await;
     assert_eq!(status, 200);
     let row = &body["tables"][0]["rows"][0];
-    assert_eq!(row["rpm"], json!(300.0), "{row}");
-    assert_eq!(body["tables"][0]["rows"][1]["rpm"], json!(7.3));
+    assert_eq!(row["rpm"], json!(250.0), "{row}");
+    assert_eq!(body["tables"][0]["rows"][2]["rpm"], json!(7.3));
     let (_, body) = s
         .post("/v1/frequencies", &json!({"angular_speeds": [0.3]}))
         .await;
