@@ -473,7 +473,10 @@ components:
         without mode_shapes true; PIM support_nodes above nodes; num_frequencies above the
         largest method's DOF count; a speed ratio above 1e4 once rad/s or rpm are converted;
         sizes and moduli whose dimensionless groups overflow or underflow double precision; and
-        total work (Σ speeds × cost per speed, see the top) above 2e9 or more than 2,000,000 mode-shape values.
+        total work (Σ speeds × cost per speed, see the top) above 2e9 or more than 2,000,000 mode-shape values;
+        and a diagram whose work, the tables plus up to 60 single-speed solves per crossing (one
+        crossing per order, method and mode), exceeds 2e9 (422 at /excitation_orders; the
+        search is held to that bound while it runs).
       not:
         description: dimensionless excludes beam, material and physical speeds; at most one speed form.
         anyOf:

@@ -89,6 +89,8 @@ pub enum StudyPart {
     Coupling,
     /// A transient's integration.
     SpinUp,
+    /// The Campbell diagram's excitation crossings.
+    Excitation,
 }
 
 /// A study's failure: the part and the library's error.

@@ -116,6 +116,7 @@ impl From<StudyError> for ApiError {
             StudyPart::Reference => "/reference".to_string(),
             StudyPart::Coupling => "/coupling".to_string(),
             StudyPart::SpinUp => "/spin_up".to_string(),
+            StudyPart::Excitation => "/excitation_orders".to_string(),
         };
         Self::from_model(e.error, &pointer)
     }

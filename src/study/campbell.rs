@@ -8,8 +8,27 @@ use crate::coupled::Coupling;
 use crate::solve::SolveOptions;
 use crate::study::{Solved, Study, StudyError, StudyPart, frequency};
 
-/// Most bisection steps per crossing (the bracket reaches round-off well before).
-pub const MAX_BISECTION_STEPS: usize = 100;
+/// Most bisection steps per crossing: 60 halvings shrink any bracket to `2⁻⁶⁰` of a speed
+/// step, below the round-off of every crossing but one within `1e-3` of a step of `γ = 0`
+/// (the steps stop earlier, when the midpoint no longer moves).
+pub const MAX_BISECTION_STEPS: usize = 60;
+
+/// An upper bound of the crossing search's work, in the units of
+/// [`crate::solve::solve_cost`]: one crossing per order, method and mode, each up to
+/// [`MAX_BISECTION_STEPS`] single-speed solves. [`crossings`] enforces it: a diagram with more
+/// crossings than that (curves that cross one line several times) is refused rather than
+/// allowed to cost more than was charged.
+pub fn crossing_work(study: &Study, orders: &[f64]) -> f64 {
+    let per_order: f64 = study
+        .methods
+        .iter()
+        .map(|m| {
+            let modes = study.num_frequencies.min(m.dofs()) as f64;
+            modes * MAX_BISECTION_STEPS as f64 * crate::solve::solve_cost(m)
+        })
+        .sum();
+    orders.len() as f64 * per_order
+}
 
 /// Where a mode meets an excitation line.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +59,7 @@ pub fn crossings(
     cache: &ModelCache,
     orders: &[f64],
 ) -> Result<Vec<Excitation>, StudyError> {
+    let mut budget = crossing_work(study, orders);
     let mut out = Vec::with_capacity(orders.len());
     for &order in orders {
         let mut crossings = Vec::new();
@@ -57,9 +77,24 @@ pub fn crossings(
                 num_frequencies: table.num_frequencies,
                 mode_shape_stations: 0,
             };
-            let gap = |gamma: f64, mode: usize| -> Option<f64> {
-                let s = solver.solve(&study.problem, &[gamma], options).ok()?;
-                s[0].modes[mode].frequency().map(|f| f - order * gamma)
+            let cost = crate::solve::solve_cost(d);
+            let mut gap = |gamma: f64, mode: usize| -> Result<Option<f64>, StudyError> {
+                budget -= cost;
+                if budget < 0.0 {
+                    return Err(StudyError {
+                        part: StudyPart::Excitation,
+                        error: crate::ModelError::invalid(
+                            "excitation_orders",
+                            "the modes cross the excitation lines more often than once per \
+                             order, method and mode, and refining every crossing would cost \
+                             more than the request was charged: use fewer orders or speeds",
+                        ),
+                    });
+                }
+                let Ok(s) = solver.solve(&study.problem, &[gamma], options) else {
+                    return Ok(None);
+                };
+                Ok(s[0].modes[mode].frequency().map(|f| f - order * gamma))
             };
             for mode in 0..table.num_frequencies {
                 for pair in table.rows.windows(2) {
@@ -81,7 +116,7 @@ pub fn crossings(
                         if mid <= lo || mid >= hi {
                             break;
                         }
-                        let Some(dm) = gap(mid, mode) else { break };
+                        let Some(dm) = gap(mid, mode)? else { break };
                         if dm.signum() == dlo.signum() {
                             lo = mid;
                             dlo = dm;

@@ -354,3 +354,22 @@ async fn mode_shapes_in_json_csv_and_svg() {
     assert_eq!(status, 422);
     assert!(text.contains("/reference"));
 }
+
+/// The crossing search is charged before it runs: a fine mesh with many orders is refused
+/// naming `excitation_orders` (it took over 10 s, found by schemathesis), a coarse one with
+/// the same orders is answered.
+#[tokio::test]
+async fn campbell_crossings_are_charged_to_the_work_limit() {
+    let s = Server::start().await;
+    let orders = json!([249.7, 243.4, 834.4, 755.0]);
+    let fine = json!({"methods": [{"method": "fem", "elements": 836}], "bending": "flapwise",
+                      "excitation_orders": orders});
+    let (status, problem) = s.post("/v1/campbell", &fine).await;
+    assert_eq!(status, 422, "{problem}");
+    assert_eq!(problem["pointer"], "/excitation_orders");
+    let coarse = json!({"methods": [{"method": "fem", "elements": 10}], "bending": "flapwise",
+                        "excitation_orders": orders});
+    let (status, body) = s.post("/v1/campbell", &coarse).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["excitation"].as_array().unwrap().len(), 4);
+}

@@ -49,11 +49,10 @@ pub struct CampbellStudy {
 }
 
 impl CampbellStudy {
-    /// Work: each crossing costs up to [`crate::study::campbell::MAX_BISECTION_STEPS`]
-    /// single-speed solves, bounded here by the study's work per order (the issue #13 estimate
-    /// will count it exactly).
+    /// Work: the frequency tables and the crossing search's bound
+    /// ([`crate::study::campbell::crossing_work`], enforced while it runs).
     pub fn work(&self) -> f64 {
-        self.study.work() * (1.0 + self.orders.len() as f64)
+        self.study.work() + crate::study::campbell::crossing_work(&self.study, &self.orders)
     }
 }
 
@@ -80,9 +79,23 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
         }
     }
     let axes = request.axes(&study)?;
-    Ok(CampbellStudy {
+    let campbell = CampbellStudy {
         study,
         orders,
         axes,
-    })
+    };
+    if campbell.work() > limits.max_work {
+        return Err(ApiError::too_much_work(
+            "/excitation_orders",
+            format!(
+                "the diagram's work, its tables plus up to {} single-speed solves per crossing \
+                 (one crossing per order, method and mode) = {:.3e}, exceeds the limit {:.3e}: \
+                 use fewer orders, modes or coarser methods",
+                crate::study::campbell::MAX_BISECTION_STEPS,
+                campbell.work(),
+                limits.max_work
+            ),
+        ));
+    }
+    Ok(campbell)
 }
