@@ -363,10 +363,12 @@ components:
           type: integer
         detail:
           type: string
-          description: Names the field (as a JSON pointer) and the reason.
+          maxLength: 1000
+          description: Names the field (as a JSON pointer) and the reason; a longer one is cut, ending in …
         pointer:
           type: string
-          description: RFC 6901 JSON pointer to the offending field of the request body.
+          maxLength: 200
+          description: RFC 6901 JSON pointer to the offending field of the request body; a longer one is cut, ending in …
     FrequencyRequest:
       type: object
       additionalProperties: false
@@ -1002,8 +1004,13 @@ components:
         gradient_index:
           type: number
           minimum: 0
+          maximum: 1000.0
           default: 0.5
-          description: N; 0 is all ceramic, large N tends to all metal.
+          description: |
+            N; 0 is all ceramic, large N tends to all metal. The stiffness-to-mass ratio ν the
+            materials give, and the hub and tip mass ratios δ = R/L and μ = m_tip/(ρ̄bhL) the beam
+            gives, must lie in the ranges of /v1/methods' limits (ν 1e-6 to 1e6, δ and μ ≤ 1000;
+            422 naming /material, /beam/hub_radius or /beam/tip_mass).
     Constituent:
       type: object
       additionalProperties: false
@@ -1024,15 +1031,18 @@ components:
       properties:
         nu:
           type: number
-          exclusiveMinimum: 0
+          minimum: 1.0e-6
+          maximum: 1.0e+6
           default: 1.0
         hub_ratio:
           type: number
           minimum: 0
+          maximum: 1000.0
           default: 0.0
         tip_mass_ratio:
           type: number
           minimum: 0
+          maximum: 1000.0
           default: 0.0
     Method:
       oneOf:
@@ -1246,12 +1256,16 @@ components:
           type: object
           additionalProperties: false
           description: Every limit in force; `default` is the value when no flag or environment variable sets it.
-          required: [max_body_bytes, max_methods, max_speeds, max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_work, max_mode_shape_values, max_mode_shape_speeds, max_reference_frequencies, max_excitation_orders, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, inline_work]
+          required: [max_body_bytes, max_request_id_bytes, max_methods, max_speeds, max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_work, max_mode_shape_values, max_mode_shape_speeds, max_reference_frequencies, max_excitation_orders, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, min_nu, max_nu, max_hub_ratio, max_tip_mass_ratio, max_gradient_index, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, inline_work]
           properties:
             max_body_bytes:
               type: integer
               default: 1048576
               description: Largest request body, bytes (413 beyond).
+            max_request_id_bytes:
+              type: integer
+              default: 128
+              description: Longest client x-request-id kept (visible ASCII); a longer or other one is replaced by a new UUID, echoed on the answer.
             max_methods:
               type: integer
               default: 8
@@ -1340,6 +1354,26 @@ components:
               type: number
               default: 1000.0
               description: Largest transient final speed, rad/s.
+            min_nu:
+              type: number
+              default: 1e-06
+              description: Smallest stiffness-to-mass ratio ν (given, or from the materials).
+            max_nu:
+              type: number
+              default: 1000000.0
+              description: Largest stiffness-to-mass ratio ν.
+            max_hub_ratio:
+              type: number
+              default: 1000.0
+              description: Largest hub ratio δ = R/L.
+            max_tip_mass_ratio:
+              type: number
+              default: 1000.0
+              description: Largest tip mass ratio μ = m_tip/(ρ̄bhL).
+            max_gradient_index:
+              type: number
+              default: 1000.0
+              description: Largest gradient index N.
             max_reference_speeds:
               type: integer
               default: 50

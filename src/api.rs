@@ -41,7 +41,10 @@ pub const OPENAPI_YAML: &str = include_str!("../openapi.yaml");
 /// The router: the routes, then the layers (innermost first): body limits, CORS, the panic
 /// catcher, and the one middleware (request id, time limit, metrics, access log).
 pub fn app(state: AppState) -> Router {
-    let timeout = Duration::from_secs_f64(state.limits.request_timeout_seconds.max(0.001));
+    let around = middleware::Around {
+        timeout: Duration::from_secs_f64(state.limits.request_timeout_seconds.max(0.001)),
+        max_request_id_bytes: state.limits.max_request_id_bytes,
+    };
     let body_limit = state.limits.max_body_bytes;
     let cors = cors_layer(&state.cors);
     let router = Router::new()
@@ -67,7 +70,7 @@ pub fn app(state: AppState) -> Router {
     router
         .layer(CatchPanicLayer::custom(middleware::panic_response))
         .layer(axum::middleware::from_fn_with_state(
-            timeout,
+            around,
             middleware::around_each_request,
         ))
 }

@@ -11,6 +11,22 @@ use crate::study::{StudyError, StudyPart};
 /// Media type of every error body.
 pub const PROBLEM_JSON: &str = "application/problem+json";
 
+/// Longest `detail`, in characters (`…` ends a cut one): an error about a 900 KB unknown key
+/// must not answer megabytes.
+pub const MAX_DETAIL_CHARS: usize = 1000;
+/// Longest `pointer`, in characters (`…` ends a cut one).
+pub const MAX_POINTER_CHARS: usize = 200;
+
+/// `text` cut to at most `max` characters, the last one `…` if anything was cut.
+fn bounded(text: &str, max: usize) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(max.saturating_sub(1)) {
+        Some((end, _)) if text[end..].chars().nth(1).is_some() => {
+            format!("{}…", &text[..end]).into()
+        }
+        _ => text.into(),
+    }
+}
+
 /// An error answered as `application/problem+json`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ApiError {
@@ -82,12 +98,17 @@ impl ApiError {
     /// The problem+json body as bytes.
     pub fn body(&self) -> Vec<u8> {
         let title = self.status.canonical_reason().unwrap_or("Error");
+        let detail = bounded(&self.detail, MAX_DETAIL_CHARS);
+        let pointer = self
+            .pointer
+            .as_deref()
+            .map(|p| bounded(p, MAX_POINTER_CHARS));
         let body = ProblemBody {
             kind: format!("urn:spinmodes:problem:{}", self.kind),
             title,
             status: self.status.as_u16(),
-            detail: &self.detail,
-            pointer: self.pointer.as_deref(),
+            detail: &detail,
+            pointer: pointer.as_deref(),
         };
         serde_json::to_vec(&body).unwrap_or_else(|_| b"{}".to_vec())
     }
@@ -105,6 +126,24 @@ impl ApiError {
                 format!("the eigen-solver did not converge for this input: {reason}"),
             ),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Long texts are cut to the bound with a final `…`; short ones are kept whole.
+    #[test]
+    fn details_and_pointers_are_bounded() {
+        assert_eq!(bounded("abc", 3), "abc");
+        assert_eq!(bounded("abcd", 3), "ab…");
+        assert_eq!(bounded("ééééé", 4), "ééé…");
+        let e = ApiError::invalid(format!("/{}", "k".repeat(900_000)), "is not a field");
+        let body: serde_json::Value = serde_json::from_slice(&e.body()).unwrap();
+        assert_eq!(body["detail"].as_str().unwrap().chars().count(), MAX_DETAIL_CHARS);
+        assert_eq!(body["pointer"].as_str().unwrap().chars().count(), MAX_POINTER_CHARS);
+        assert!(e.body().len() < 4 * (MAX_DETAIL_CHARS + MAX_POINTER_CHARS));
     }
 }
 

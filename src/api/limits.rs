@@ -10,6 +10,9 @@ use serde::Serialize;
 pub struct Limits {
     /// Largest request body, bytes (413 beyond).
     pub max_body_bytes: usize,
+    /// Longest client `x-request-id` kept, bytes of visible ASCII (a longer one is replaced by
+    /// a new id).
+    pub max_request_id_bytes: usize,
     /// Most methods in one request.
     pub max_methods: usize,
     /// Most speeds in one request.
@@ -60,6 +63,16 @@ pub struct Limits {
     pub max_duration: f64,
     /// Largest transient final speed, rad/s.
     pub max_final_speed: f64,
+    /// Smallest stiffness-to-mass ratio `ν` (given, or from the materials).
+    pub min_nu: f64,
+    /// Largest stiffness-to-mass ratio `ν`.
+    pub max_nu: f64,
+    /// Largest hub ratio `δ = R/L`.
+    pub max_hub_ratio: f64,
+    /// Largest tip mass ratio `μ = m_tip/(ρ̄bhL)`.
+    pub max_tip_mass_ratio: f64,
+    /// Largest gradient index `N` (past 1000 its ν is the all-metal one to 0.4 %).
+    pub max_gradient_index: f64,
     /// Most speeds for which a converged reference is computed.
     pub max_reference_speeds: usize,
     /// Most gradient indices in one sweep.
@@ -81,6 +94,7 @@ impl Default for Limits {
     fn default() -> Self {
         Self {
             max_body_bytes: 1 << 20,
+            max_request_id_bytes: 128,
             max_methods: 8,
             max_speeds: 1000,
             max_speed_ratio: 1e4,
@@ -103,6 +117,11 @@ impl Default for Limits {
             max_steps: 200_000,
             max_duration: 600.0,
             max_final_speed: 1000.0,
+            min_nu: 1e-6,
+            max_nu: 1e6,
+            max_hub_ratio: 1e3,
+            max_tip_mass_ratio: 1e3,
+            max_gradient_index: 1e3,
             max_reference_speeds: 50,
             max_gradient_indices: 50,
             request_timeout_seconds: 30.0,

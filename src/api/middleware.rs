@@ -11,15 +11,30 @@ use axum::response::{IntoResponse, Response};
 use crate::api::error::{ApiError, PROBLEM_JSON};
 use crate::api::metrics::REQUEST_METRICS;
 
+/// What [`around_each_request`] needs of the limits.
+#[derive(Debug, Clone, Copy)]
+pub struct Around {
+    /// The time limit per request.
+    pub timeout: Duration,
+    /// The longest client request id kept ([`crate::api::limits::Limits::max_request_id_bytes`]).
+    pub max_request_id_bytes: usize,
+}
+
+/// Whether a client's `x-request-id` is kept: at most `max` bytes of visible ASCII (a longer or
+/// stranger one would be echoed and logged as it came, a 90 KB id included).
+fn acceptable_request_id(id: &HeaderValue, max: usize) -> bool {
+    id.len() <= max && !id.is_empty() && id.as_bytes().iter().all(|b| (0x21..=0x7e).contains(b))
+}
+
 /// What every request goes through, in one middleware (three tower layers did it for about
-/// 3 % of the service's CPU): its id (`x-request-id`: the client's, or a new UUID; echoed on
-/// the response), the time limit (`request_timeout_seconds`: 503 problem), request counts and
+/// 3 % of the service's CPU): its id (`x-request-id`: the client's if it is at most
+/// `max_request_id_bytes` of visible ASCII, else a new UUID; echoed on the response), the time limit (`request_timeout_seconds`: 503 problem), request counts and
 /// latencies by route and status, and the access log: one line per request (`INFO`; `ERROR`
 /// for a 5xx) with method, route, status, latency and request id. One event and no span per
 /// request: a span per request cost about as much again. Error responses that a layer
 /// produced bare get their problem+json body here.
 pub async fn around_each_request(
-    State(timeout): State<Duration>,
+    State(around): State<Around>,
     mut req: Request,
     next: Next,
 ) -> Response {
@@ -29,8 +44,8 @@ pub async fn around_each_request(
     let path = matched.is_none().then(|| req.uri().path().to_string());
     let method = req.method().clone();
     let request_id = match req.headers().get(REQUEST_ID) {
-        Some(id) => id.clone(),
-        None => {
+        Some(id) if acceptable_request_id(id, around.max_request_id_bytes) => id.clone(),
+        _ => {
             let mut text = [0; uuid::fmt::Hyphenated::LENGTH];
             let text = uuid::Uuid::new_v4().hyphenated().encode_lower(&mut text);
             let id = HeaderValue::from_str(text).expect("a UUID is a valid header value");
@@ -38,7 +53,7 @@ pub async fn around_each_request(
             id
         }
     };
-    let mut response = match tokio::time::timeout(timeout, next.run(req)).await {
+    let mut response = match tokio::time::timeout(around.timeout, next.run(req)).await {
         Ok(response) => problem_for_bare_errors(response),
         Err(_) => ApiError::new(
             StatusCode::SERVICE_UNAVAILABLE,

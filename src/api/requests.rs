@@ -209,12 +209,13 @@ impl StudyRequest {
                         "give either dimensionless or beam and material, not both",
                     ));
                 }
-                (d.validate(bending)?, None, None)
+                (d.validate(bending, limits)?, None, None)
             }
             None => {
                 let beam = BeamInput::validate(self.beam.as_ref())?;
-                let material = MaterialInput::validate(self.material.as_ref(), gradient_index)?;
-                let (problem, t) = scale(&beam, &material, bending)?;
+                let material =
+                    MaterialInput::validate(self.material.as_ref(), gradient_index, limits)?;
+                let (problem, t) = scale(&beam, &material, bending, limits)?;
                 (problem, Some(t), Some((beam, material)))
             }
         };

@@ -287,6 +287,16 @@ async fn every_limit_is_served_and_declared_with_its_value() {
         json!(l.max_speeds),
         "SpeedList"
     );
+    let d = &schemas["Dimensionless"]["properties"];
+    assert_eq!(d["nu"]["minimum"].as_f64(), Some(l.min_nu));
+    assert_eq!(d["nu"]["maximum"].as_f64(), Some(l.max_nu));
+    assert_eq!(d["hub_ratio"]["maximum"].as_f64(), Some(l.max_hub_ratio));
+    assert_eq!(
+        d["tip_mass_ratio"]["maximum"].as_f64(),
+        Some(l.max_tip_mass_ratio)
+    );
+    let n = &schemas["Material"]["properties"]["gradient_index"];
+    assert_eq!(n["maximum"].as_f64(), Some(l.max_gradient_index));
     let readme = include_str!("../../README.md");
     for (name, value) in [
         ("speeds per request", l.max_speeds.to_string()),

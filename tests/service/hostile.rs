@@ -190,3 +190,83 @@ async fn a_body_that_trickles_in_is_timed_out() {
     assert!(response.contains("application/problem+json"));
     assert_healthy(&s).await;
 }
+
+/// Extreme physical values are refused up front, naming the field, with the published range
+/// in the message; the solver never meets them (before: "the QL iteration did not converge"
+/// with no pointer, Rust debug text at `/methods/0`, "got NaN" at `/material`, and a 200 with
+/// eigenvalues near -6e286 from the coupled model). The corners of the ranges are answered.
+#[tokio::test]
+async fn extreme_groups_are_refused_naming_the_field_and_the_corners_answer() {
+    let s = Server::start().await;
+    for (body, pointer) in [
+        (json!({"dimensionless": {"nu": 1e300}}), "/dimensionless/nu"),
+        (json!({"dimensionless": {"nu": 1e-300}}), "/dimensionless/nu"),
+        (json!({"dimensionless": {"hub_ratio": 1e300}}), "/dimensionless/hub_ratio"),
+        (json!({"dimensionless": {"tip_mass_ratio": 1e300}}), "/dimensionless/tip_mass_ratio"),
+        (json!({"beam": {"hub_radius": 1e300}}), "/beam/hub_radius"),
+        (json!({"beam": {"tip_mass": 1e300}}), "/beam/tip_mass"),
+        (json!({"material": {"gradient_index": 1e300}}), "/material/gradient_index"),
+        (
+            json!({"coupling": "axial_bending", "beam": {"hub_radius": 1e300}}),
+            "/beam/hub_radius",
+        ),
+        (
+            json!({"material": {"ceramic": {"youngs_modulus": 1e300}}}),
+            "/material",
+        ),
+    ] {
+        let (status, problem) = s.post("/v1/frequencies", &body).await;
+        assert_eq!(status, 422, "{body}: {problem}");
+        assert_eq!(problem["pointer"], pointer, "{body}: {problem}");
+        let detail = problem["detail"].as_str().unwrap();
+        for leak in ["QL", "Pivot", "NaN", "did not converge"] {
+            assert!(!detail.contains(leak), "{body}: {detail}");
+        }
+    }
+    let limits = spinmodes::api::limits::Limits::default();
+    for nu in [limits.min_nu, limits.max_nu] {
+        for (hub, tip) in [(0.0, 0.0), (limits.max_hub_ratio, limits.max_tip_mass_ratio)] {
+            for bending in ["chordwise", "flapwise"] {
+                let body = json!({"dimensionless": {"nu": nu, "hub_ratio": hub, "tip_mass_ratio": tip},
+                                  "bending": bending,
+                                  "speed_ratios": [0, 1, limits.max_speed_ratio]});
+                let (status, answer) = s.post("/v1/frequencies", &body).await;
+                assert_eq!(status, 200, "{body}: {answer}");
+            }
+        }
+    }
+}
+
+/// What a client sends is not echoed or logged without bound: a 90 KB request id is replaced
+/// by a new one, and a 900 KB unknown key gives an error of a few KB (before: the id echoed
+/// whole, a 2.7 MB error).
+#[tokio::test]
+async fn request_ids_and_error_bodies_are_bounded() {
+    let s = Server::start().await;
+    let long_id = "x".repeat(90_000);
+    let r = s
+        .client
+        .get(s.url("/healthz"))
+        .header("x-request-id", &long_id)
+        .send()
+        .await
+        .unwrap();
+    let echoed = r.headers()["x-request-id"].to_str().unwrap().to_string();
+    let limit = spinmodes::api::limits::Limits::default().max_request_id_bytes;
+    assert!(echoed.len() <= limit && echoed != long_id, "{}", echoed.len());
+    let kept = "a".repeat(limit);
+    let r = s
+        .client
+        .get(s.url("/healthz"))
+        .header("x-request-id", &kept)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.headers()["x-request-id"], kept.as_str());
+    let body = format!("{{\"{}\": 1}}", "k".repeat(900_000));
+    let (status, _, problem) = s.post_raw("/v1/frequencies", "application/json", body).await;
+    assert_eq!(status, 422);
+    let size = problem.to_string().len();
+    assert!(size < 4_000, "error body of {size} bytes");
+    assert_conforms("Problem", &problem);
+}

@@ -5,6 +5,7 @@ use serde::Deserialize;
 
 use crate::api::error::ApiError;
 use crate::api::inputs::{non_negative, positive, present};
+use crate::api::limits::Limits;
 use crate::material::GradedMaterial;
 use crate::objects_only;
 use crate::problem::{Beam, Bending, PAPER_BEAM, Problem, Scaled};
@@ -67,24 +68,71 @@ impl BeamInput {
 }
 
 impl DimensionlessInput {
-    /// The dimensionless problem at `/dimensionless`.
-    pub fn validate(&self, bending: Bending) -> Result<Problem, ApiError> {
+    /// The dimensionless problem at `/dimensionless`, each group within its published range.
+    pub fn validate(&self, bending: Bending, limits: &Limits) -> Result<Problem, ApiError> {
         let nu = positive("/dimensionless/nu", self.nu.unwrap_or(DEFAULT_NU))?;
         let hub = non_negative("/dimensionless/hub_ratio", self.hub_ratio.unwrap_or(0.0))?;
         let tip = non_negative(
             "/dimensionless/tip_mass_ratio",
             self.tip_mass_ratio.unwrap_or(0.0),
         )?;
-        Problem::new(nu, hub, tip, bending).map_err(|e| ApiError::from_model(e, "/dimensionless"))
+        let problem = Problem::new(nu, hub, tip, bending)
+            .map_err(|e| ApiError::from_model(e, "/dimensionless"))?;
+        check_ranges(
+            &problem,
+            limits,
+            [
+                "/dimensionless/nu",
+                "/dimensionless/hub_ratio",
+                "/dimensionless/tip_mass_ratio",
+            ],
+        )?;
+        Ok(problem)
     }
 }
 
+/// The dimensionless groups within their published ranges ([`Limits`]), so that no solver
+/// meets a value it cannot handle; each error points at the field (`pointers`: where `ν`, `δ`
+/// and `μ` come from in the request).
+fn check_ranges(problem: &Problem, limits: &Limits, pointers: [&str; 3]) -> Result<(), ApiError> {
+    let [nu, hub, tip] = pointers;
+    if !(limits.min_nu..=limits.max_nu).contains(&problem.nu) {
+        return Err(ApiError::too_much_work(
+            nu,
+            format!(
+                "the stiffness-to-mass ratio ν = {:e} is outside the published range {:e} to {:e}",
+                problem.nu, limits.min_nu, limits.max_nu
+            ),
+        ));
+    }
+    if problem.hub_ratio > limits.max_hub_ratio {
+        return Err(ApiError::too_much_work(
+            hub,
+            format!(
+                "the hub ratio δ = R/L = {:e} exceeds the published limit {:e}",
+                problem.hub_ratio, limits.max_hub_ratio
+            ),
+        ));
+    }
+    if problem.tip_mass_ratio > limits.max_tip_mass_ratio {
+        return Err(ApiError::too_much_work(
+            tip,
+            format!(
+                "the tip mass ratio μ = {:e} exceeds the published limit {:e}",
+                problem.tip_mass_ratio, limits.max_tip_mass_ratio
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// A physical beam and material reduced to the dimensionless problem and its time scale, the
-/// library's errors pointed at the request's fields.
+/// library's errors pointed at the request's fields, the groups within their ranges.
 pub fn scale(
     beam: &Beam,
     material: &GradedMaterial,
     bending: Bending,
+    limits: &Limits,
 ) -> Result<(Problem, TimeScale), ApiError> {
     use crate::ModelError::InvalidParameter;
     let scaled = Scaled::from_physical(beam, material, bending).map_err(|e| match e {
@@ -112,5 +160,10 @@ pub fn scale(
         ),
         other => ApiError::from_model(other, "/beam"),
     })?;
+    check_ranges(
+        &scaled.problem,
+        limits,
+        ["/material", "/beam/hub_radius", "/beam/tip_mass"],
+    )?;
     Ok((scaled.problem, TimeScale::new(scaled.time_scale)))
 }

@@ -5,6 +5,7 @@ use serde::Deserialize;
 
 use crate::api::error::ApiError;
 use crate::api::inputs::{non_negative, positive, present};
+use crate::api::limits::Limits;
 use crate::material::{
     Constituent, GradedMaterial, PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL,
 };
@@ -65,6 +66,7 @@ impl MaterialInput {
     pub fn validate(
         input: Option<&Self>,
         gradient_index: Option<f64>,
+        limits: &Limits,
     ) -> Result<GradedMaterial, ApiError> {
         let m = input.cloned().unwrap_or_default();
         let ceramic = ConstituentInput::validate(m.ceramic.as_ref(), PAPER_CERAMIC, "ceramic")?;
@@ -75,6 +77,16 @@ impl MaterialInput {
                 .or(m.gradient_index)
                 .unwrap_or(PAPER_GRADIENT_INDEX),
         )?;
+        if n > limits.max_gradient_index {
+            return Err(ApiError::too_much_work(
+                "/material/gradient_index",
+                format!(
+                    "must be at most {} (a published limit; the beam is all metal to 0.4 % \
+                     there), got {n}",
+                    limits.max_gradient_index
+                ),
+            ));
+        }
         GradedMaterial::new(ceramic, metal, n).map_err(|e| ApiError::from_model(e, "/material"))
     }
 }

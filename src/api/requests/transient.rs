@@ -98,9 +98,14 @@ impl TransientRequest {
     /// Validates against the limits (422 naming the field) and converts.
     pub fn validate(&self, limits: &Limits) -> Result<TransientStudy, ApiError> {
         let beam = BeamInput::validate(self.beam.as_ref())?;
-        let material = MaterialInput::validate(self.material.as_ref(), None)?;
+        let material = MaterialInput::validate(self.material.as_ref(), None, limits)?;
         // The same reduction as the frequency endpoints: refuses what overflows.
-        crate::api::inputs::beam::scale(&beam, &material, crate::problem::Bending::Chordwise)?;
+        crate::api::inputs::beam::scale(
+            &beam,
+            &material,
+            crate::problem::Bending::Chordwise,
+            limits,
+        )?;
         if beam.tip_mass != 0.0 {
             return Err(ApiError::invalid(
                 "/beam/tip_mass",
