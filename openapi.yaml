@@ -1222,7 +1222,7 @@ components:
           type: array
           items:
             type: [number, 'null']
-          description: (ω̄ − ω̄_ref)/ω̄_ref per mode, with reference true.
+          description: (ω̄ − ω̄_ref)/ω̄_ref per mode, with reference true and only when the reference converged (reference.converged); an unconverged reference gives none.
         mode_shapes:
           type: array
           items:

@@ -209,7 +209,7 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let state = AppState::new(args.cache_bytes, args.limits()).with_cors(args.cors_origins.clone());
+    let state = AppState::with_cors(args.cache_bytes, args.limits(), args.cors_origins.clone());
     let (stop, stopped) = tokio::sync::watch::channel(false);
     let mut queues = Vec::with_capacity(threads);
     let mut handles = Vec::with_capacity(threads);

@@ -327,9 +327,14 @@ fn reference_table(
         })
         .collect();
     let reference: Vec<Vec<Option<f64>>> = rows.iter().map(ModalRow::frequencies).collect();
-    for rows in tables.iter_mut().map(|t| &mut t.rows).chain([&mut rows]) {
-        for (row, reference) in rows.iter_mut().zip(&reference) {
-            row.deviations = Some(deviations(&row.frequencies(), reference));
+    // Deviations from a reference that did not converge would read as errors measured against
+    // the truth: they are given only when it converged (its `converged` and `last_change` say
+    // how far it got either way).
+    if r.converged {
+        for rows in tables.iter_mut().map(|t| &mut t.rows).chain([&mut rows]) {
+            for (row, reference) in rows.iter_mut().zip(&reference) {
+                row.deviations = Some(deviations(&row.frequencies(), reference));
+            }
         }
     }
     Ok(ReferenceTable {

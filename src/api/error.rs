@@ -129,24 +129,6 @@ impl ApiError {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Long texts are cut to the bound with a final `…`; short ones are kept whole.
-    #[test]
-    fn details_and_pointers_are_bounded() {
-        assert_eq!(bounded("abc", 3), "abc");
-        assert_eq!(bounded("abcd", 3), "ab…");
-        assert_eq!(bounded("ééééé", 4), "ééé…");
-        let e = ApiError::invalid(format!("/{}", "k".repeat(900_000)), "is not a field");
-        let body: serde_json::Value = serde_json::from_slice(&e.body()).unwrap();
-        assert_eq!(body["detail"].as_str().unwrap().chars().count(), MAX_DETAIL_CHARS);
-        assert_eq!(body["pointer"].as_str().unwrap().chars().count(), MAX_POINTER_CHARS);
-        assert!(e.body().len() < 4 * (MAX_DETAIL_CHARS + MAX_POINTER_CHARS));
-    }
-}
-
 impl From<StudyError> for ApiError {
     /// A study's failure, pointed at the part of the request it came from.
     fn from(e: StudyError) -> Self {
@@ -185,5 +167,29 @@ impl IntoResponse for ApiError {
             headers.insert(header::RETRY_AFTER, HeaderValue::from(seconds));
         }
         response
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Long texts are cut to the bound with a final `…`; short ones are kept whole.
+    #[test]
+    fn details_and_pointers_are_bounded() {
+        assert_eq!(bounded("abc", 3), "abc");
+        assert_eq!(bounded("abcd", 3), "ab…");
+        assert_eq!(bounded("ééééé", 4), "ééé…");
+        let e = ApiError::invalid(format!("/{}", "k".repeat(900_000)), "is not a field");
+        let body: serde_json::Value = serde_json::from_slice(&e.body()).unwrap();
+        assert_eq!(
+            body["detail"].as_str().unwrap().chars().count(),
+            MAX_DETAIL_CHARS
+        );
+        assert_eq!(
+            body["pointer"].as_str().unwrap().chars().count(),
+            MAX_POINTER_CHARS
+        );
+        assert!(e.body().len() < 4 * (MAX_DETAIL_CHARS + MAX_POINTER_CHARS));
     }
 }

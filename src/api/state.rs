@@ -30,6 +30,8 @@ pub struct Shared {
     pub metrics: PrometheusHandle,
     /// Which origins browsers may call from.
     pub cors: CorsPolicy,
+    /// Heavy solves running now (each holds its slots until it ends).
+    heavy_running: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 /// The origins allowed to call from a browser (CORS).
@@ -73,8 +75,13 @@ impl std::ops::Deref for AppState {
 }
 
 impl AppState {
-    /// State with a cache of `cache_bytes` and the given limits.
+    /// State with a cache of `cache_bytes` and the given limits; any origin may call.
     pub fn new(cache_bytes: u64, limits: Limits) -> Self {
+        Self::with_cors(cache_bytes, limits, CorsPolicy::Any)
+    }
+
+    /// State with a cache of `cache_bytes`, the given limits and CORS policy.
+    pub fn with_cors(cache_bytes: u64, limits: Limits, cors: CorsPolicy) -> Self {
         Self(Arc::new(Shared {
             cache: ModelCache::new(cache_bytes),
             workers: Arc::new(Semaphore::new(limits.max_concurrent_heavy.max(1))),
@@ -83,31 +90,16 @@ impl AppState {
             )),
             limits,
             metrics: crate::api::metrics::handle(),
-            cors: CorsPolicy::Any,
+            cors,
+            heavy_running: Arc::default(),
         }))
     }
 
-    /// The same state with another CORS policy (before the router is built).
-    pub fn with_cors(self, cors: CorsPolicy) -> Self {
-        match Arc::try_unwrap(self.0) {
-            Ok(mut shared) => {
-                shared.cors = cors;
-                Self(Arc::new(shared))
-            }
-            // Shared already: the policy applies to routers built from this clone on.
-            Err(shared) => Self(Arc::new(Shared {
-                cache: shared.cache.clone(),
-                limits: shared.limits.clone(),
-                workers: shared.workers.clone(),
-                queue: shared.queue.clone(),
-                metrics: shared.metrics.clone(),
-                cors,
-            })),
-        }
+    /// Heavy solves running on the blocking pool now (at most `max_concurrent_heavy`).
+    pub fn heavy_running(&self) -> usize {
+        self.heavy_running.load(std::sync::atomic::Ordering::SeqCst)
     }
-}
 
-impl AppState {
     /// Solves small jobs inline (they cost less than a thread hand-off) and large ones on the
     /// blocking pool behind a concurrency limit and a bounded queue (503 with Retry-After when
     /// full), so that a flood of large requests cannot starve small ones.
@@ -119,28 +111,39 @@ impl AppState {
         if work <= self.limits.inline_work && !heavy {
             return job(&self.cache);
         }
-        let _queued = self.queue.clone().try_acquire_owned().map_err(|_| {
+        let queued = self.queue.clone().try_acquire_owned().map_err(|_| {
             metrics::counter!("spinmodes_rejected_overload_total").increment(1);
             ApiError::overloaded(
                 "too many large requests are queued; retry later or send a smaller request",
                 1,
             )
         })?;
-        let _running = self
+        let running = self
             .workers
             .clone()
             .acquire_owned()
             .await
             .map_err(|_| ApiError::overloaded("the server is shutting down", 1))?;
         let cache = self.cache.clone();
-        tokio::task::spawn_blocking(move || job(&cache))
-            .await
-            .map_err(|err| {
-                ApiError::new(
-                    StatusCode::INTERNAL_SERVER_ERROR,
-                    "internal",
-                    format!("the solver task failed: {err}"),
-                )
-            })?
+        let counter = self.heavy_running.clone();
+        // The slots go with the work, not with the request: a request that times out (its
+        // future dropped) leaves its solve running, and that solve keeps its slot until it
+        // ends, so the limit on concurrent heavy work holds whatever the clients do.
+        tokio::task::spawn_blocking(move || {
+            use std::sync::atomic::Ordering::SeqCst;
+            let _slots = (queued, running);
+            counter.fetch_add(1, SeqCst);
+            let result = job(&cache);
+            counter.fetch_sub(1, SeqCst);
+            result
+        })
+        .await
+        .map_err(|err| {
+            ApiError::new(
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                format!("the solver task failed: {err}"),
+            )
+        })?
     }
 }

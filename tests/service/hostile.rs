@@ -200,12 +200,24 @@ async fn extreme_groups_are_refused_naming_the_field_and_the_corners_answer() {
     let s = Server::start().await;
     for (body, pointer) in [
         (json!({"dimensionless": {"nu": 1e300}}), "/dimensionless/nu"),
-        (json!({"dimensionless": {"nu": 1e-300}}), "/dimensionless/nu"),
-        (json!({"dimensionless": {"hub_ratio": 1e300}}), "/dimensionless/hub_ratio"),
-        (json!({"dimensionless": {"tip_mass_ratio": 1e300}}), "/dimensionless/tip_mass_ratio"),
+        (
+            json!({"dimensionless": {"nu": 1e-300}}),
+            "/dimensionless/nu",
+        ),
+        (
+            json!({"dimensionless": {"hub_ratio": 1e300}}),
+            "/dimensionless/hub_ratio",
+        ),
+        (
+            json!({"dimensionless": {"tip_mass_ratio": 1e300}}),
+            "/dimensionless/tip_mass_ratio",
+        ),
         (json!({"beam": {"hub_radius": 1e300}}), "/beam/hub_radius"),
         (json!({"beam": {"tip_mass": 1e300}}), "/beam/tip_mass"),
-        (json!({"material": {"gradient_index": 1e300}}), "/material/gradient_index"),
+        (
+            json!({"material": {"gradient_index": 1e300}}),
+            "/material/gradient_index",
+        ),
         (
             json!({"coupling": "axial_bending", "beam": {"hub_radius": 1e300}}),
             "/beam/hub_radius",
@@ -225,7 +237,10 @@ async fn extreme_groups_are_refused_naming_the_field_and_the_corners_answer() {
     }
     let limits = spinmodes::api::limits::Limits::default();
     for nu in [limits.min_nu, limits.max_nu] {
-        for (hub, tip) in [(0.0, 0.0), (limits.max_hub_ratio, limits.max_tip_mass_ratio)] {
+        for (hub, tip) in [
+            (0.0, 0.0),
+            (limits.max_hub_ratio, limits.max_tip_mass_ratio),
+        ] {
             for bending in ["chordwise", "flapwise"] {
                 let body = json!({"dimensionless": {"nu": nu, "hub_ratio": hub, "tip_mass_ratio": tip},
                                   "bending": bending,
@@ -253,7 +268,11 @@ async fn request_ids_and_error_bodies_are_bounded() {
         .unwrap();
     let echoed = r.headers()["x-request-id"].to_str().unwrap().to_string();
     let limit = spinmodes::api::limits::Limits::default().max_request_id_bytes;
-    assert!(echoed.len() <= limit && echoed != long_id, "{}", echoed.len());
+    assert!(
+        echoed.len() <= limit && echoed != long_id,
+        "{}",
+        echoed.len()
+    );
     let kept = "a".repeat(limit);
     let r = s
         .client
@@ -264,7 +283,9 @@ async fn request_ids_and_error_bodies_are_bounded() {
         .unwrap();
     assert_eq!(r.headers()["x-request-id"], kept.as_str());
     let body = format!("{{\"{}\": 1}}", "k".repeat(900_000));
-    let (status, _, problem) = s.post_raw("/v1/frequencies", "application/json", body).await;
+    let (status, _, problem) = s
+        .post_raw("/v1/frequencies", "application/json", body)
+        .await;
     assert_eq!(status, 422);
     let size = problem.to_string().len();
     assert!(size < 4_000, "error body of {size} bytes");

@@ -77,3 +77,44 @@ async fn large_requests_cannot_starve_small_ones() {
     );
     assert_eq!(done + refused, 8);
 }
+
+/// A request that times out leaves its solve running, and the solve keeps its heavy-work
+/// slot until it ends: with one slot, requests answered 503 by the time limit never run two
+/// solves at once (before, each 503 freed its slot and the next solve started beside the
+/// orphaned one), and the count (served as `spinmodes_heavy_work_running`) returns to zero.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_timed_out_solve_keeps_its_slot_until_it_ends() {
+    let limits = Limits {
+        max_concurrent_heavy: 1,
+        max_queued_heavy: 8,
+        request_timeout_seconds: 0.2,
+        ..Limits::default()
+    };
+    let state = AppState::new(0, limits);
+    let s = Server::with(state.clone()).await;
+    // One after another, each sent when the previous one has had its 503: before the fix the
+    // 503 freed the slot and the next solve started beside the orphaned one.
+    let mut most: f64 = 0.0;
+    let mut seen_running = false;
+    for i in 0..3 {
+        let speeds: Vec<f64> = (0..50).map(|k| k as f64 * 0.7 + i as f64 * 0.01).collect();
+        let body = json!({"reference": true, "speed_ratios": speeds, "num_frequencies": 10});
+        let (status, problem) = s.post("/v1/frequencies", &body).await;
+        assert_eq!(status, 503, "{problem}");
+        let running = state.heavy_running() as f64;
+        most = most.max(running);
+        seen_running |= running > 0.0;
+    }
+    for _ in 0..1200 {
+        let running = state.heavy_running() as f64;
+        most = most.max(running);
+        seen_running |= running > 0.0;
+        if seen_running && running == 0.0 {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+    assert!(seen_running, "the timed-out solves ran on");
+    assert!(most <= 1.0, "{most} solves at once with one slot");
+    assert_eq!(state.heavy_running(), 0, "the work ended");
+}

@@ -373,3 +373,24 @@ async fn campbell_crossings_are_charged_to_the_work_limit() {
     assert_eq!(status, 200, "{body}");
     assert_eq!(body["excitation"].as_array().unwrap().len(), 4);
 }
+
+/// A reference that did not converge (γ = 1e4: the refinement stops at its finest mesh) gives
+/// no deviations: they would read as errors against the truth. A converged one gives them.
+#[tokio::test]
+async fn an_unconverged_reference_gives_no_deviations() {
+    let s = Server::start().await;
+    let body = json!({"reference": true, "dimensionless": {"nu": 1}, "speed_ratios": [1e4],
+                      "num_frequencies": 2, "methods": [{"method": "fem", "elements": 10}]});
+    let (status, answer) = s.post("/v1/frequencies", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_eq!(
+        answer["reference"]["converged"], false,
+        "{}",
+        answer["reference"]
+    );
+    assert!(answer["tables"][0]["rows"][0].get("deviations").is_none());
+    let body = json!({"reference": true, "speed_ratios": [1], "num_frequencies": 2});
+    let (_, answer) = s.post("/v1/frequencies", &body).await;
+    assert_eq!(answer["reference"]["converged"], true);
+    assert!(answer["tables"][0]["rows"][0]["deviations"].is_array());
+}

@@ -87,6 +87,7 @@ pub async fn metrics_text(State(state): State<AppState>) -> impl IntoResponse {
     metrics::gauge!("spinmodes_cache_entries").set(state.cache.entry_count() as f64);
     metrics::gauge!("spinmodes_cache_bytes").set(state.cache.weighted_size() as f64);
     metrics::gauge!("spinmodes_cache_capacity_bytes").set(state.cache.capacity_bytes() as f64);
+    metrics::gauge!("spinmodes_heavy_work_running").set(state.heavy_running() as f64);
     (
         [(
             header::CONTENT_TYPE,
