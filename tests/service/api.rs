@@ -113,15 +113,7 @@ async fn a_second_identical_request_hits_the_cache_and_metrics_say_so() {
         first["tables"][0]["rows"], second["tables"][0]["rows"],
         "a hit is bit-identical"
     );
-    let metrics = s
-        .client
-        .get(s.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let metrics = s.get_text("/metrics").await;
     for name in [
         "spinmodes_cache_hits_total",
         "spinmodes_cache_misses_total",
@@ -362,26 +354,10 @@ async fn every_route_is_in_the_spec_and_answers_it() {
     for p in expected {
         assert!(spec["paths"].get(p).is_some(), "{p} not in openapi.yaml");
     }
-    let methods: Value = s
-        .client
-        .get(s.url("/v1/methods"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let methods: Value = s.get_json("/v1/methods").await;
     assert_conforms("MethodsResponse", &methods);
     assert_eq!(methods["limits"]["max_elements"], 10_000);
-    let health: Value = s
-        .client
-        .get(s.url("/healthz"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let health: Value = s.get_json("/healthz").await;
     assert_eq!(health["status"], "ok");
     let yaml = s.client.get(s.url("/openapi.yaml")).send().await.unwrap();
     assert_eq!(yaml.headers()["content-type"], "application/yaml");

@@ -161,15 +161,7 @@ async fn a_default_constructed_request_of_every_operation_is_accepted() {
 #[tokio::test]
 async fn openapi_defaults_are_the_servers() {
     let s = Server::start().await;
-    let methods: Value = s
-        .client
-        .get(s.url("/v1/methods"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let methods: Value = s.get_json("/v1/methods").await;
     let served = &methods["defaults"];
     let spec = spec();
     let schemas = &spec["components"]["schemas"];
@@ -234,15 +226,7 @@ async fn openapi_defaults_are_the_servers() {
 #[tokio::test]
 async fn every_limit_is_served_and_declared_with_its_value() {
     let s = Server::start().await;
-    let methods: Value = s
-        .client
-        .get(s.url("/v1/methods"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let methods: Value = s.get_json("/v1/methods").await;
     let limits = serde_json::to_value(Limits::default()).unwrap();
     assert_eq!(methods["limits"], limits);
     let spec = spec();
@@ -359,15 +343,7 @@ async fn accept_q_values_vary_and_cors() {
 async fn metrics_have_help_lines_and_one_meaning_per_label() {
     let s = Server::start().await;
     s.post("/v1/frequencies", &json!({})).await;
-    let text = s
-        .client
-        .get(s.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let text = s.get_text("/metrics").await;
     for series in [
         "spinmodes_http_requests_total",
         "spinmodes_http_request_duration_seconds",

@@ -79,6 +79,17 @@ impl Server {
         (status, ct, r.text().await.unwrap())
     }
 
+    /// GETs `path`; returns the body as text.
+    pub async fn get_text(&self, path: &str) -> String {
+        let r = self.client.get(self.url(path)).send().await.unwrap();
+        r.text().await.unwrap()
+    }
+
+    /// GETs `path`; returns the body parsed as JSON.
+    pub async fn get_json(&self, path: &str) -> Value {
+        serde_json::from_str(&self.get_text(path).await).unwrap()
+    }
+
     pub async fn post(&self, path: &str, body: &Value) -> (u16, Value) {
         let (status, _, value) = self
             .post_raw(path, "application/json", body.to_string())

@@ -7,7 +7,7 @@ use crate::api::error::ApiError;
 use crate::api::inputs::beam::BeamInput;
 use crate::api::inputs::material::MaterialInput;
 use crate::api::inputs::methods::MethodInput;
-use crate::api::inputs::present;
+use crate::api::inputs::{positive, present};
 use crate::api::limits::Limits;
 use crate::objects_only;
 use crate::transient::{Model, SpinUp, TransientStudy};
@@ -79,13 +79,7 @@ pub enum ModelInput {
 }
 
 fn positive_at_most(pointer: &str, value: f64, max: f64) -> Result<f64, ApiError> {
-    if !(value.is_finite() && value > 0.0) {
-        return Err(ApiError::invalid(
-            pointer,
-            format!("must be a positive number, got {value}"),
-        ));
-    }
-    if value > max {
+    if positive(pointer, value)? > max {
         return Err(ApiError::too_much_work(
             pointer,
             format!("must be at most {max}, got {value}"),
