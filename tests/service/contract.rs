@@ -286,6 +286,13 @@ async fn every_limit_is_served_and_declared_with_its_value() {
         ("speeds per request", l.max_speeds.to_string()),
         ("frequencies per speed", l.max_num_frequencies.to_string()),
         ("methods per request", l.max_methods.to_string()),
+        ("physical ranges", format!("{:e}", l.min_nu)),
+        ("physical ranges", format!("{:e}", l.max_nu)),
+        ("physical ranges", format!("≤ {}", l.max_hub_ratio)),
+        (
+            "client request id",
+            format!("{} bytes", l.max_request_id_bytes),
+        ),
     ] {
         let line = readme
             .lines()
