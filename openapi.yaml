@@ -30,6 +30,9 @@ info:
 
     Unknown fields are rejected with 422 (a misspelt field silently ignored would give a
     wrong answer that looks right).
+
+    HTTP/1.1 only: HTTP/2 is not served. Errors raised by the HTTP library before a request
+    reaches the service (a malformed request line, oversized headers: 400, 431) have no body.
   license:
     name: MIT
 servers:
