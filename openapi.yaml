@@ -151,8 +151,16 @@ paths:
         range (default speed_range 0 to 20 in 41 steps). JSON by default (the data behind the
         picture, including every crossing of an excitation line `ω̄ = order · γ` with a mode,
         refined by bisection); `Accept: image/svg+xml` the picture; `text/csv` the frequency
-        table, or with `?table=crossings` the crossings (one line per order, method, mode and
-        crossing).
+        table, with `?table=crossings` the crossings (one line per order, method, mode and
+        crossing), with `?table=tracks` the tracked modes (one line per track and speed: the
+        mode's number in that row, its frequency, the MAC that linked it and whether the link
+        is weak). Every table's modes are tracked across the speeds by the modal assurance
+        criterion (docs/model.md §11): `tracks` says per speed which mode a curve passes
+        through and the MAC with its mode at the previous speed; a MAC below
+        `tracking.weak_link_mac` is flagged weak and the picture does not join the two points.
+        The picture: a colour per mode, a dash pattern per method (solid, dashed, dotted,
+        dash-dot in request order), per-revolution lines grey and labelled n× at their ends,
+        crossings circled, the legend below the axes; 480 px wide, sized for a 3.5 in column.
       parameters:
         - name: table
           in: query
@@ -160,7 +168,7 @@ paths:
           description: Which table the CSV form holds.
           schema:
             type: string
-            enum: [frequencies, crossings]
+            enum: [frequencies, crossings, tracks]
             default: frequencies
       requestBody:
         required: true
@@ -499,9 +507,16 @@ components:
           description: Default AMM 4 modes, FEM 10 elements, PIM 11 nodes.
         bending:
           type: string
-          enum: [chordwise, flapwise]
+          enum: [chordwise, flapwise, both]
           default: chordwise
-          description: chordwise (in the plane of rotation, s = 1) or flapwise (s = 0).
+          description: |
+            chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
+            method's flapwise and chordwise families side by side, every row's modes ascending
+            and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
+            table's families take its flap_stiffness and edge_stiffness, with the flapwise T
+            for both (parameters.chordwise_nu is the root's edge-to-flap stiffness ratio); a
+            uniform or tapered beam bends alike in both planes and differs by the softening
+            s only. both is refused (422) with reference and with the coupled models.
         num_frequencies:
           type: integer
           minimum: 1
@@ -604,9 +619,16 @@ components:
           description: Default AMM 4 modes, FEM 10 elements, PIM 11 nodes.
         bending:
           type: string
-          enum: [chordwise, flapwise]
+          enum: [chordwise, flapwise, both]
           default: chordwise
-          description: chordwise (in the plane of rotation, s = 1) or flapwise (s = 0).
+          description: |
+            chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
+            method's flapwise and chordwise families side by side, every row's modes ascending
+            and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
+            table's families take its flap_stiffness and edge_stiffness, with the flapwise T
+            for both (parameters.chordwise_nu is the root's edge-to-flap stiffness ratio); a
+            uniform or tapered beam bends alike in both planes and differs by the softening
+            s only. both is refused (422) with reference and with the coupled models.
         num_frequencies:
           type: integer
           minimum: 1
@@ -636,6 +658,14 @@ components:
             maximum: 1000
         axes:
           $ref: '#/components/schemas/Axes'
+        coupling:
+          type: string
+          enum: [bending, axial_bending, gyroscopic]
+          default: bending
+          description: |
+            The model, as on /v1/frequencies (the same conditions). The crossings are searched
+            for the bending model only; the coupled models' modes are tracked by their own
+            vectors, so that an axial mode is followed through its crossings with bending ones.
     SweepRequest:
       type: object
       additionalProperties: false
@@ -794,9 +824,16 @@ components:
           description: Default AMM 4 modes, FEM 10 elements, PIM 11 nodes.
         bending:
           type: string
-          enum: [chordwise, flapwise]
+          enum: [chordwise, flapwise, both]
           default: chordwise
-          description: chordwise (in the plane of rotation, s = 1) or flapwise (s = 0).
+          description: |
+            chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
+            method's flapwise and chordwise families side by side, every row's modes ascending
+            and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
+            table's families take its flap_stiffness and edge_stiffness, with the flapwise T
+            for both (parameters.chordwise_nu is the root's edge-to-flap stiffness ratio); a
+            uniform or tapered beam bends alike in both planes and differs by the softening
+            s only. both is refused (422) with reference and with the coupled models.
         num_frequencies:
           type: integer
           minimum: 1
@@ -851,10 +888,59 @@ components:
       allOf:
         - $ref: '#/components/schemas/FrequencyResponse'
         - type: object
-          required: [axes, excitation]
+          required: [axes, excitation, tracking, tracks]
           properties:
             axes:
               type: object
+            tracking:
+              type: object
+              additionalProperties: false
+              required: [criterion, weak_link_mac, stations]
+              properties:
+                criterion:
+                  type: string
+                  enum: [mac]
+                  description: The mass-weighted modal assurance criterion between neighbouring speeds.
+                weak_link_mac:
+                  type: number
+                  description: A link with a lower MAC is flagged weak.
+                stations:
+                  type: [integer, 'null']
+                  description: Stations at which bending shapes were sampled for the MAC (61, or the request's mode_shape_stations; fewer when more would pass max_mode_shape_values); null for the coupled models, tracked by their own vectors.
+            tracks:
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [table, method, label, points]
+                properties:
+                  table:
+                    type: integer
+                    description: The table's index in tables.
+                  method:
+                    type: string
+                  label:
+                    type: string
+                    description: The mode at the first speed (flap 1, lag 2, axial 1).
+                  points:
+                    type: array
+                    description: One per row of the table.
+                    items:
+                      type: object
+                      additionalProperties: false
+                      required: [mode, mac, weak]
+                      properties:
+                        mode:
+                          type: integer
+                          minimum: 1
+                          description: The mode's number in that row (index in frequencies, from 1).
+                        mac:
+                          type: [number, 'null']
+                          minimum: 0
+                          maximum: 1
+                          description: MAC with the track's mode at the previous speed; null at the first.
+                        weak:
+                          type: boolean
             excitation:
               type: array
               items:
@@ -867,12 +953,16 @@ components:
                     type: array
                     items:
                       type: object
-                      required: [method, mode, speed_ratio, frequency]
+                      required: [method, mode, label, speed_ratio, frequency]
                       properties:
                         method:
                           type: string
                         mode:
                           type: integer
+                          description: The mode's number within its plane.
+                        label:
+                          type: string
+                          description: The mode, plane and number (lag 1, flap 2).
                         speed_ratio:
                           type: number
                         frequency:
@@ -1037,10 +1127,13 @@ components:
                 type: array
                 items:
                   type: object
-                  required: [mode, frequency, deflection]
+                  required: [mode, label, frequency, deflection]
                   properties:
                     mode:
                       type: integer
+                    label:
+                      type: string
+                      description: Which mode it is (lag 1, flap 2), numbered within its plane at this speed.
                     frequency:
                       type: [number, 'null']
                     deflection:
@@ -1305,7 +1398,10 @@ components:
               type: number
             bending:
               type: string
-              enum: [chordwise, flapwise]
+              enum: [chordwise, flapwise, both]
+            chordwise_nu:
+              type: number
+              description: With bending both, the chordwise family's ν (nu is the flapwise one).
             gradient_index:
               type: number
             coupling:
@@ -1414,6 +1510,11 @@ components:
             type: string
             enum: [axial, bending]
           description: Coupled models only, axial when the axial share exceeds one half.
+        mode_labels:
+          type: array
+          items:
+            type: string
+          description: With bending both and the coupled models, which mode each is (flap 1, lag 2, axial 1), numbered within its plane or type at this speed.
         deviations:
           type: array
           items:

@@ -24,6 +24,7 @@ use crate::material::GradedMaterial;
 use crate::problem::Beam;
 use crate::profile::Profile;
 use crate::solve::congruence;
+use crate::study::tracking::ModeVector;
 
 /// Work of one speed's coupled modes for `n` DOFs ([`crate::work`] units): the mass factor,
 /// the congruence and a dense symmetric eigen-solve, `n³` for the axial–bending model; the
@@ -69,6 +70,9 @@ impl Coupling {
         }
     }
 }
+
+/// Modes, ascending, and each one's vector for tracking.
+pub type ModesAndVectors = (Vec<CoupledMode>, Vec<ModeVector>);
 
 /// One coupled mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -391,6 +395,19 @@ impl CoupledSystem {
         coupling: Coupling,
         k: usize,
     ) -> Result<Vec<CoupledMode>, ModelError> {
+        Ok(self.modes_and_vectors(omega, coupling, k)?.0)
+    }
+
+    /// [`CoupledSystem::modes`] with each mode's vector for tracking
+    /// ([`crate::study::tracking`]): in the coordinates `y = Lᵀ q` (`M = L Lᵀ`, so that
+    /// `yᵀy = qᵀ M q`); a gyroscopic mode by the two real vectors spanning its complex shape
+    /// (the kinetic part `Lᵀ q̇` of its pair of singular vectors).
+    pub fn modes_and_vectors(
+        &self,
+        omega: f64,
+        coupling: Coupling,
+        k: usize,
+    ) -> Result<ModesAndVectors, ModelError> {
         let n = self.dofs();
         if k == 0 || k > n {
             return Err(ModelError::invalid(
@@ -409,7 +426,7 @@ impl CoupledSystem {
                 "coupling",
                 "the bending-only model is solved by the modal solver",
             )),
-            Coupling::AxialBending => match self.stiffness_inverse_modes(omega, k) {
+            Coupling::AxialBending => match self.stiffness_inverse_modes(omega, k, &lower) {
                 Some(modes) => modes,
                 None => {
                     let a = congruence(&lower, &stiffness);
@@ -419,12 +436,15 @@ impl CoupledSystem {
                         .map(|m| {
                             // y = Lᵀ q, L = diag(L_1, L_2): ‖y_A‖² = A ᵀ M_1 A.
                             let axial: f64 = (0..na).map(|r| u[(r, m)] * u[(r, m)]).sum();
-                            CoupledMode {
-                                eigenvalue: values[m],
-                                axial_fraction: axial.clamp(0.0, 1.0),
-                            }
+                            (
+                                CoupledMode {
+                                    eigenvalue: values[m],
+                                    axial_fraction: axial.clamp(0.0, 1.0),
+                                },
+                                ModeVector::new(0, vec![u.col(m).iter().copied().collect()]),
+                            )
                         })
-                        .collect())
+                        .unzip())
                 }
             },
             Coupling::Gyroscopic => {
@@ -435,7 +455,7 @@ impl CoupledSystem {
                 let sigma: Vec<f64> = svd.S().column_vector().iter().map(|x| x * scale).collect();
                 let v = svd.V();
                 // Singular values non-increasing; pairs (2i, 2i+1) from the bottom.
-                let mut modes: Vec<CoupledMode> = (0..n)
+                let (mut modes, mut vectors): (Vec<CoupledMode>, Vec<ModeVector>) = (0..n)
                     .map(|p| {
                         let (a, b) = (2 * n - 1 - 2 * p, 2 * n - 2 - 2 * p);
                         let omega_p = 0.5 * (sigma[a] + sigma[b]);
@@ -450,14 +470,19 @@ impl CoupledSystem {
                                 }
                             }
                         }
-                        CoupledMode {
-                            eigenvalue: omega_p * omega_p,
-                            axial_fraction: if total > 0.0 { axial / total } else { 0.0 },
-                        }
+                        let kinetic = |col: usize| (n..2 * n).map(|row| v[(row, col)]).collect();
+                        (
+                            CoupledMode {
+                                eigenvalue: omega_p * omega_p,
+                                axial_fraction: if total > 0.0 { axial / total } else { 0.0 },
+                            },
+                            ModeVector::new(0, vec![kinetic(a), kinetic(b)]),
+                        )
                     })
-                    .collect();
+                    .unzip();
                 modes.truncate(k);
-                Ok(modes)
+                vectors.truncate(k);
+                Ok((modes, vectors))
             }
         }
     }
@@ -473,7 +498,8 @@ impl CoupledSystem {
         &self,
         omega: f64,
         k: usize,
-    ) -> Option<Result<Vec<CoupledMode>, ModelError>> {
+        lower: &Mat<f64>,
+    ) -> Option<Result<ModesAndVectors, ModelError>> {
         let (mass, stiffness) = self.mass_and_stiffness(omega);
         let (n, na) = (self.dofs(), self.axial_dofs);
         let (unit, _) = crate::solve::scaled(stiffness.as_ref());
@@ -503,16 +529,23 @@ impl CoupledSystem {
                         .sum()
                 };
                 let (axial, total) = (energy(0..na), energy(0..n));
-                CoupledMode {
-                    eigenvalue: scale / mu[column],
-                    axial_fraction: if total > 0.0 {
-                        (axial / total).clamp(0.0, 1.0)
-                    } else {
-                        0.0
+                // y = Lᵀ q.
+                let y: Vec<f64> = (0..n)
+                    .map(|i| (i..n).map(|j| lower[(j, i)] * q[j]).sum())
+                    .collect();
+                (
+                    CoupledMode {
+                        eigenvalue: scale / mu[column],
+                        axial_fraction: if total > 0.0 {
+                            (axial / total).clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        },
                     },
-                }
+                    ModeVector::new(0, vec![y]),
+                )
             })
-            .collect::<Vec<_>>();
+            .unzip::<_, _, Vec<_>, Vec<_>>();
         // Positive definite to working precision only: an eigenvalue not above zero means K
         // was not, and the direct form is the one to use.
         (mu[n - k] > 0.0).then_some(Ok(modes))

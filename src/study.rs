@@ -10,6 +10,7 @@
 //! - [`unit_tip`]: mode shapes scaled to a unit tip deflection.
 
 pub mod campbell;
+pub mod tracking;
 
 use std::time::Instant;
 
@@ -47,6 +48,20 @@ pub struct Study {
     pub physical: Option<(Beam, GradedMaterial)>,
     /// The section along the span (`docs/model.md` §10; uniform by default).
     pub profile: std::sync::Arc<crate::profile::Profile>,
+    /// `bending: "both"`: the chordwise family solved beside `problem`'s flapwise one.
+    pub lag: Option<LagFamily>,
+}
+
+/// The chordwise (lag) family of a study of both planes: its problem and section. The
+/// flapwise family is the study's own `problem` and `profile`; both share the speeds, the
+/// methods and the time scale `T`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LagFamily {
+    /// The chordwise problem (for a section table, `ν` is the edge-to-flap stiffness ratio at
+    /// the root, so that `γ` and `ω̄` share the flapwise `T`).
+    pub problem: Problem,
+    /// The chordwise section (a table's edge stiffness).
+    pub profile: std::sync::Arc<crate::profile::Profile>,
 }
 
 impl Study {
@@ -61,6 +76,9 @@ impl Study {
     /// ([`crate::solve::retry_cost`]), and the reference's refinements
     /// ([`crate::reference::reference_cost`]). What [`solve`] charges never exceeds it.
     pub fn work(&self) -> f64 {
+        if self.lag.is_some() {
+            return self.families().iter().map(Study::work).sum();
+        }
         let speeds = self.speeds.len() as f64;
         let methods: f64 = self
             .methods
@@ -94,6 +112,26 @@ impl Study {
             0.0
         };
         methods + retries + reference
+    }
+
+    /// The families solved: the study itself, or for `bending: "both"` the flapwise and the
+    /// chordwise studies, each of one plane.
+    pub fn families(&self) -> Vec<Study> {
+        match &self.lag {
+            None => vec![self.clone()],
+            Some(lag) => {
+                let flap = Study {
+                    lag: None,
+                    ..self.clone()
+                };
+                let chordwise = Study {
+                    problem: lag.problem,
+                    profile: lag.profile.clone(),
+                    ..flap.clone()
+                };
+                vec![flap, chordwise]
+            }
+        }
     }
 
     /// What one method's solve computes.
@@ -148,6 +186,10 @@ pub struct ModalRow {
     pub axial_fractions: Option<Vec<f64>>,
     /// With a reference: `(ω̄ - ω̄_ref)/ω̄_ref` per mode, `None` where either is missing.
     pub deviations: Option<Vec<Option<f64>>>,
+    /// `bending: "both"`: each mode's plane.
+    pub families: Option<Vec<crate::problem::Bending>>,
+    /// Coupled models: each mode's vector for tracking ([`tracking::ModeVector`]).
+    pub vectors: Option<Vec<tracking::ModeVector>>,
 }
 
 impl ModalRow {
@@ -216,8 +258,17 @@ pub struct Solved {
     pub reference: Option<ReferenceTable>,
 }
 
-/// Solves every method of the study at every speed (and the reference when asked).
+/// Solves every method of the study at every speed (and the reference when asked); a study
+/// of both planes, each family, merged by [`merge_families`].
 pub fn solve(study: &Study, cache: &ModelCache) -> Result<Solved, StudyError> {
+    if study.lag.is_some() {
+        let solved = study
+            .families()
+            .iter()
+            .map(|f| solve(f, cache))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(merge_families(solved));
+    }
     let mut tables = if study.coupling == Coupling::Bending {
         bending_tables(study, cache)?
     } else {
@@ -270,6 +321,8 @@ fn bending_tables(study: &Study, cache: &ModelCache) -> Result<Vec<MethodTable>,
                 }),
                 axial_fractions: None,
                 deviations: None,
+                families: None,
+                vectors: None,
             })
             .collect();
         tables.push(MethodTable {
@@ -303,8 +356,8 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
         .speeds
         .iter()
         .map(|&speed| {
-            let modes = system
-                .modes(t.angular_speed(speed.speed_ratio), study.coupling, k)
+            let (modes, vectors) = system
+                .modes_and_vectors(t.angular_speed(speed.speed_ratio), study.coupling, k)
                 .map_err(StudyError::at(StudyPart::Coupling))?;
             Ok(ModalRow {
                 speed,
@@ -315,6 +368,8 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
                 shapes: None,
                 axial_fractions: Some(modes.iter().map(|m| m.axial_fraction).collect()),
                 deviations: None,
+                families: None,
+                vectors: Some(vectors),
             })
         })
         .collect::<Result<_, StudyError>>()?;
@@ -352,6 +407,8 @@ fn reference_table(
             shapes: None,
             axial_fractions: None,
             deviations: None,
+            families: None,
+            vectors: None,
         })
         .collect();
     let reference: Vec<Vec<Option<f64>>> = rows.iter().map(ModalRow::frequencies).collect();
@@ -373,6 +430,78 @@ fn reference_table(
         seconds: start.elapsed().as_secs_f64(),
         rows,
     })
+}
+
+/// The flapwise and chordwise solutions of a study of both planes as one: per method and
+/// speed, the two families' modes in ascending order, each row saying which plane each mode
+/// is in (`families`).
+pub fn merge_families(solved: Vec<Solved>) -> Solved {
+    use crate::problem::Bending;
+    let mut parts = solved.into_iter();
+    let (Some(flap), Some(lag)) = (parts.next(), parts.next()) else {
+        return Solved {
+            tables: Vec::new(),
+            reference: None,
+        };
+    };
+    let tables = flap
+        .tables
+        .into_iter()
+        .zip(lag.tables)
+        .map(|(f, l)| {
+            let rows = f
+                .rows
+                .into_iter()
+                .zip(l.rows)
+                .map(|(a, b)| {
+                    let mut modes: Vec<(f64, Bending, Option<Vec<f64>>)> = Vec::new();
+                    for (row, family) in [(a.clone(), Bending::Flapwise), (b, Bending::Chordwise)] {
+                        let mut shapes = row.shapes.map(Vec::into_iter);
+                        for l in row.eigenvalues {
+                            modes.push((l, family, shapes.as_mut().and_then(Iterator::next)));
+                        }
+                    }
+                    modes.sort_by(|x, y| x.0.total_cmp(&y.0));
+                    ModalRow {
+                        speed: a.speed,
+                        eigenvalues: modes.iter().map(|m| m.0).collect(),
+                        families: Some(modes.iter().map(|m| m.1).collect()),
+                        shapes: a.shapes.is_some().then(|| {
+                            modes
+                                .iter_mut()
+                                .map(|m| m.2.take().unwrap_or_default())
+                                .collect()
+                        }),
+                        axial_fractions: None,
+                        deviations: None,
+                        vectors: None,
+                    }
+                })
+                .collect();
+            let cache = match (f.cache, l.cache) {
+                (Some(CacheOutcome::Miss), _) | (_, Some(CacheOutcome::Miss)) => {
+                    Some(CacheOutcome::Miss)
+                }
+                (a, _) => a,
+            };
+            MethodTable {
+                discretization: f.discretization,
+                dofs: f.dofs,
+                num_frequencies: f.num_frequencies + l.num_frequencies,
+                cache,
+                assembly_seconds: match (f.assembly_seconds, l.assembly_seconds) {
+                    (None, None) => None,
+                    (a, b) => Some(a.unwrap_or(0.0) + b.unwrap_or(0.0)),
+                },
+                solve_seconds: f.solve_seconds + l.solve_seconds,
+                rows,
+            }
+        })
+        .collect();
+    Solved {
+        tables,
+        reference: None,
+    }
 }
 
 /// `(ω̄ - ω̄_ref)/ω̄_ref` mode by mode, `None` where either is missing.

@@ -48,6 +48,7 @@ struct FrequencyColumns {
     physical: bool,
     deviations: bool,
     coupled: bool,
+    labelled: bool,
 }
 
 impl FrequencyColumns {
@@ -63,6 +64,7 @@ impl FrequencyColumns {
             physical: response.parameters.time_scale.is_some(),
             deviations: response.reference.is_some(),
             coupled: rows().any(|r| r.mode_types.is_some()),
+            labelled: rows().any(|r| r.mode_labels.is_some()),
         }
     }
 
@@ -88,6 +90,9 @@ impl FrequencyColumns {
         if self.coupled {
             per_mode(&mut h, "mode_type", "axial|bending");
             per_mode(&mut h, "axial_fraction", "-");
+        }
+        if self.labelled {
+            per_mode(&mut h, "mode_label", "flap|lag|axial k");
         }
         h
     }
@@ -119,6 +124,10 @@ impl FrequencyColumns {
             line.extend((0..self.modes).map(|m| types.get(m).copied().unwrap_or("").to_string()));
             let fractions = row.axial_fractions.as_deref().unwrap_or_default();
             line.extend((0..self.modes).map(|m| cell(fractions.get(m).copied())));
+        }
+        if self.labelled {
+            let labels = row.mode_labels.as_deref().unwrap_or_default();
+            line.extend((0..self.modes).map(|m| labels.get(m).cloned().unwrap_or_default()));
         }
         line
     }
@@ -181,6 +190,7 @@ pub fn crossings(response: &CampbellResponse) -> String {
         "order [-]",
         "method",
         "mode",
+        "label",
         "speed_ratio [-]",
         "omega_bar [-]",
     ];
@@ -194,12 +204,54 @@ pub fn crossings(response: &CampbellResponse) -> String {
                 number(e.order),
                 c.method.to_string(),
                 c.mode.to_string(),
+                c.label.clone(),
                 number(c.speed_ratio),
                 number(c.frequency),
             ];
             if physical {
                 line.extend([cell(c.angular_speed), cell(c.rpm), cell(c.frequency_hz)]);
             }
+            sheet.record(line);
+        }
+    }
+    sheet.finish()
+}
+
+/// A Campbell diagram's tracked modes (`?table=tracks`): one line per track and speed, the
+/// mode's number in that row, its frequencies and the MAC that linked it.
+pub fn tracks(response: &CampbellResponse) -> String {
+    let physical = response.frequencies.parameters.time_scale.is_some();
+    let mut sheet = Sheet::new();
+    let mut header = vec![
+        "table",
+        "method",
+        "label",
+        "speed_ratio [-]",
+        "mode",
+        "omega_bar [-]",
+    ];
+    if physical {
+        header.extend(["rpm [rev/min]", "f [Hz]"]);
+    }
+    header.extend(["mac [-]", "weak"]);
+    sheet.record(header);
+    for track in &response.tracks {
+        let table = &response.frequencies.tables[track.table];
+        for (row, point) in table.rows.iter().zip(&track.points) {
+            let m = point.mode - 1;
+            let mut line = vec![
+                track.table.to_string(),
+                track.method.to_string(),
+                track.label.clone(),
+                number(row.speed_ratio),
+                point.mode.to_string(),
+                cell(row.frequencies.get(m).copied().flatten()),
+            ];
+            if physical {
+                let hz = row.frequencies_hz.as_ref().and_then(|f| f.get(m).copied()?);
+                line.extend([cell(row.rpm), cell(hz)]);
+            }
+            line.extend([cell(point.mac), point.weak.to_string()]);
             sheet.record(line);
         }
     }
@@ -228,13 +280,19 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> String {
     let mut sheet = Sheet::new();
     let mut header = vec!["beta [-]".to_string()];
     let mut columns: Vec<&Vec<f64>> = Vec::new();
+    // Both planes: the mode is named by its label (`flap_1`), unique within a set.
+    let both = response.parameters.bending == "both";
     for set in &response.shapes {
         for m in &set.modes {
+            let mode = if both {
+                m.label.replace(' ', "_")
+            } else {
+                m.mode.to_string()
+            };
             header.push(format!(
-                "{}_gamma={}_mode={} [w/w_tip]",
+                "{}_gamma={}_mode={mode} [w/w_tip]",
                 set.method,
                 number(set.speed_ratio),
-                m.mode
             ));
             columns.push(&m.deflection);
         }

@@ -27,5 +27,14 @@ pub fn encoding_failed(e: &dyn std::fmt::Display) -> ApiError {
 
 /// An answer as JSON text.
 pub fn json<T: serde::Serialize>(value: &T) -> Result<String, ApiError> {
-    serde_json::to_string(value).map_err(|e| encoding_failed(&e))
+    json_sized(value, 0)
+}
+
+/// [`json`] into a buffer of `capacity` bytes from the start: a large answer written into a
+/// growing buffer peaks at three times its size while the last doubling copies it.
+pub fn json_sized<T: serde::Serialize>(value: &T, capacity: usize) -> Result<String, ApiError> {
+    let mut out = Vec::with_capacity(capacity);
+    serde_json::to_writer(&mut out, value).map_err(|e| encoding_failed(&e))?;
+    // serde_json writes UTF-8 only.
+    String::from_utf8(out).map_err(|e| encoding_failed(&e))
 }

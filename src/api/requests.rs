@@ -76,9 +76,9 @@ pub struct StudyRequest {
     /// The discretisations to compare.
     #[serde(default, deserialize_with = "present")]
     pub methods: Option<Vec<MethodInput>>,
-    /// `"chordwise"` (default) or `"flapwise"`.
+    /// `"chordwise"` (default), `"flapwise"` or `"both"`.
     #[serde(default, deserialize_with = "present")]
-    pub bending: Option<Bending>,
+    pub bending: Option<BendingInput>,
     /// Frequencies per speed.
     #[serde(default, deserialize_with = "present")]
     pub num_frequencies: Option<usize>,
@@ -137,18 +137,16 @@ pub struct AxesInput {
 
 objects_only!(StudyRequest, AxesInput);
 
-impl<'de> Deserialize<'de> for Bending {
-    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let name = String::deserialize(deserializer)?;
-        match name.as_str() {
-            "chordwise" => Ok(Bending::Chordwise),
-            "flapwise" => Ok(Bending::Flapwise),
-            other => Err(serde::de::Error::unknown_variant(
-                other,
-                &["chordwise", "flapwise"],
-            )),
-        }
-    }
+/// The plane of bending asked for: one of [`Bending`]'s, or both families side by side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BendingInput {
+    /// In the plane of rotation (lag).
+    Chordwise,
+    /// Out of the plane of rotation (flap).
+    Flapwise,
+    /// The flapwise and the chordwise families, labelled `flap k` and `lag k`.
+    Both,
 }
 
 /// What one study endpoint takes beyond the common fields, and its defaults.
@@ -162,6 +160,8 @@ pub struct Rules {
     pub default_speeds: fn() -> Vec<f64>,
     /// Whether mode shapes are always sampled (`/v1/mode-shapes`) or on `mode_shapes: true`.
     pub always_shapes: bool,
+    /// Whether `bending: "both"` is taken.
+    pub both_planes: bool,
 }
 
 /// The paper's speed ratios (Table 1).
@@ -211,7 +211,21 @@ impl StudyRequest {
                 ));
             }
         }
-        let bending = self.bending.unwrap_or(Bending::Chordwise);
+        let both = self.bending == Some(BendingInput::Both);
+        if both && !rules.both_planes {
+            return Err(ApiError::invalid(
+                "/bending",
+                format!(
+                    "\"both\" is taken by /v1/frequencies, /v1/campbell and /v1/mode-shapes, \
+                     not by {}",
+                    rules.path
+                ),
+            ));
+        }
+        let bending = match self.bending {
+            None | Some(BendingInput::Chordwise) => Bending::Chordwise,
+            Some(BendingInput::Flapwise | BendingInput::Both) => Bending::Flapwise,
+        };
         let (problem, time_scale, physical, profile) = match (&self.dimensionless, &self.sections) {
             (Some(d), sections) => {
                 if self.beam.is_some() || self.material.is_some() || sections.is_some() {
@@ -281,7 +295,17 @@ impl StudyRequest {
                 ));
             }
         }
+        let lag = both
+            .then(|| self.lag_family(&problem, time_scale, limits))
+            .transpose()?;
+        if both && reference {
+            return Err(ApiError::invalid(
+                "/reference",
+                "the converged reference is for one plane: ask for flapwise or chordwise",
+            ));
+        }
         let study = Study {
+            lag,
             gradient_index: physical.as_ref().map(|(_, m)| m.gradient_index),
             problem,
             time_scale,
@@ -329,7 +353,11 @@ impl StudyRequest {
                 ),
             ));
         }
-        let shape_values = study.speeds.len() * study.methods.len() * k * study.mode_shape_stations;
+        let shape_values = study.families().len()
+            * study.speeds.len()
+            * study.methods.len()
+            * k
+            * study.mode_shape_stations;
         if shape_values > limits.max_mode_shape_values {
             return Err(ApiError::too_much_work(
                 "/mode_shape_stations",
@@ -397,6 +425,36 @@ impl StudyRequest {
             ["/sections", "/beam/hub_radius", "/beam/tip_mass"],
         )?;
         Ok((problem, TimeScale::new(t), profile))
+    }
+
+    /// The chordwise family of `bending: "both"` beside the flapwise `flap`: the same groups
+    /// and section, but for a table the edge stiffness, with `ν` the edge-to-flap stiffness
+    /// ratio at the root so that both families share the flapwise `T`.
+    fn lag_family(
+        &self,
+        flap: &Problem,
+        time_scale: Option<TimeScale>,
+        limits: &Limits,
+    ) -> Result<crate::study::LagFamily, ApiError> {
+        let (nu, profile) = match (&self.sections, time_scale) {
+            (Some(sections), Some(flap_t)) => {
+                let (_, lag_t, profile) =
+                    self.table_problem(sections, Bending::Chordwise, limits)?;
+                // T² = m(0) L⁴ / EI(0): the stiffness ratio is the ratio of the squared scales.
+                let ratio = flap_t.seconds() / lag_t.seconds();
+                (ratio * ratio, std::sync::Arc::new(profile))
+            }
+            _ => (
+                flap.nu,
+                std::sync::Arc::new(match (&self.dimensionless, &self.sections) {
+                    (Some(d), _) => d.profile(limits)?,
+                    _ => BeamInput::profile(self.beam.as_ref(), limits)?,
+                }),
+            ),
+        };
+        let problem = Problem::new(nu, flap.hub_ratio, flap.tip_mass_ratio, Bending::Chordwise)
+            .map_err(|e| ApiError::from_model(e, "/sections"))?;
+        Ok(crate::study::LagFamily { problem, profile })
     }
 
     fn speeds_input(&self) -> SpeedsInput<'_> {

@@ -115,7 +115,11 @@ impl FrequencyResponse {
     pub fn new(study: &Study, solved: Solved) -> Self {
         let t = study.time_scale;
         let p = &study.problem;
-        let rows = |rows: Vec<ModalRow>| rows.into_iter().map(|r| Row::new(r, t)).collect();
+        let rows = |rows: Vec<ModalRow>| {
+            rows.into_iter()
+                .map(|r| Row::new(r, t, p.bending))
+                .collect()
+        };
         let tables = solved
             .tables
             .into_iter()
@@ -142,7 +146,12 @@ impl FrequencyResponse {
                 time_scale: t.map(TimeScale::seconds),
                 hub_ratio: p.hub_ratio,
                 tip_mass_ratio: p.tip_mass_ratio,
-                bending: p.bending.as_str(),
+                bending: if study.lag.is_some() {
+                    "both"
+                } else {
+                    p.bending.as_str()
+                },
+                chordwise_nu: study.lag.as_ref().map(|l| l.problem.nu),
                 gradient_index: study.gradient_index,
                 coupling: study.coupling.as_str(),
             },
@@ -174,8 +183,10 @@ pub fn discretization_json(d: &Discretization) -> serde_json::Value {
 impl Row {
     /// One speed's row in every unit: `γ` and, for a physical study, the speed as given and
     /// its conversions, `ω̄` and `ω`, `f` by [`TimeScale`].
-    pub fn new(row: ModalRow, t: Option<TimeScale>) -> Self {
+    pub fn new(row: ModalRow, t: Option<TimeScale>, bending: crate::problem::Bending) -> Self {
         let frequencies = row.frequencies();
+        let mode_labels = (row.families.is_some() || row.axial_fractions.is_some())
+            .then(|| crate::study::tracking::mode_labels(&row, bending));
         let physical = |convert: fn(TimeScale, f64) -> f64| {
             t.map(|t| {
                 frequencies
@@ -208,6 +219,7 @@ impl Row {
                 .as_ref()
                 .map(|a| a.iter().map(|&f| mode_type(f)).collect()),
             axial_fractions: row.axial_fractions,
+            mode_labels,
         }
     }
 }
@@ -241,8 +253,12 @@ pub struct Parameters {
     pub hub_ratio: f64,
     /// `μ = m_tip/(ρ̄bhL)`.
     pub tip_mass_ratio: f64,
-    /// `"chordwise"` or `"flapwise"`.
+    /// `"chordwise"`, `"flapwise"` or `"both"` (then `nu` is the flapwise family's).
     pub bending: &'static str,
+    /// `bending: "both"`: the chordwise family's `ν` (for a section table the edge-to-flap
+    /// stiffness ratio at the root; otherwise `nu`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub chordwise_nu: Option<f64>,
     /// `"bending"`, `"axial_bending"` or `"gyroscopic"` (`docs/model.md` §9).
     pub coupling: &'static str,
     /// `N`, for physical requests.
@@ -343,6 +359,10 @@ pub struct Row {
     /// Coupled models: `"axial"` or `"bending"` per mode (the larger energy share).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mode_types: Option<Vec<&'static str>>,
+    /// `bending: "both"` and the coupled models: which mode each is (`"flap 1"`, `"lag 2"`,
+    /// `"axial 1"`: plane or type, and number within it at this speed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode_labels: Option<Vec<String>>,
 }
 
 /// A number as `serde_json` writes it: shortest round-trip digits (`zmij`, as serde_json uses),
@@ -407,6 +427,7 @@ fn rows(out: &mut Vec<u8>, rows: &[Row]) -> Result<(), serde_json::Error> {
             mode_shapes,
             axial_fractions,
             mode_types,
+            mode_labels,
         } = row;
         out.extend_from_slice(b"{\"speed_ratio\":");
         number(out, *speed_ratio);
@@ -458,6 +479,10 @@ fn rows(out: &mut Vec<u8>, rows: &[Row]) -> Result<(), serde_json::Error> {
         if let Some(types) = mode_types {
             out.extend_from_slice(b",\"mode_types\":");
             serde_json::to_writer(&mut *out, types)?;
+        }
+        if let Some(labels) = mode_labels {
+            out.extend_from_slice(b",\"mode_labels\":");
+            serde_json::to_writer(&mut *out, labels)?;
         }
         out.push(b'}');
     }
@@ -515,6 +540,7 @@ mod tests {
             mode_shapes: full.then(|| vec![xs.to_vec(), Vec::new()]),
             axial_fractions: full.then(|| xs.to_vec()),
             mode_types: full.then(|| vec!["axial", "bending"]),
+            mode_labels: full.then(|| vec!["flap 1".to_string(), "lag \"1\"".to_string()]),
         }
     }
 
@@ -538,6 +564,7 @@ mod tests {
                     hub_ratio: 0.5,
                     tip_mass_ratio: -0.0,
                     bending: "chordwise",
+                    chordwise_nu: full.then_some(1.2),
                     coupling: "bending",
                     gradient_index: full.then_some(f64::NAN),
                 },

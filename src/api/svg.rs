@@ -1,197 +1,369 @@
 //! Every SVG answer: the charts drawn from the answers' own data by [`crate::api::plot`],
-//! axes in the units the request asked for (converted by [`crate::units`]).
+//! axes in the units the request asked for (converted by [`crate::units`]). A method keeps its
+//! dash pattern and a mode its colour ([`colour_order`]) in every figure.
 
 use serde_json::Value;
 
 use crate::api::error::ApiError;
-use crate::api::plot::{Chart, Series, render_svg};
+use crate::api::plot::{Chart, Curve, Entry, Guide, Marker, Panel, Stroke, render_svg};
 use crate::api::requests::campbell::CampbellStudy;
 use crate::api::requests::sweep::SweepStudy;
 use crate::api::views::transient::TransientResponse;
 use crate::api::views::{CampbellResponse, ModeShapesResponse, SweepResponse};
+use crate::coupled::Coupling;
 use crate::units::{TimeScale, frequency_in, speed_in};
 
-/// `"FEM (elements 10)"`: a legend entry for a table.
+/// `"FEM, 10 elements"`: a method's legend entry, short enough for a column-wide figure.
 fn method_label(method: &str, discretization: &Value) -> String {
-    let params = discretization
-        .as_object()
-        .map(|o| {
-            o.iter()
-                .map(|(k, v)| format!("{} {v}", k.replace('_', " ")))
-                .collect::<Vec<_>>()
-                .join(", ")
-        })
-        .unwrap_or_default();
-    format!("{} ({params})", method.to_uppercase())
+    let count = |key: &str| discretization[key].as_u64().unwrap_or(0);
+    let name = method.to_uppercase();
+    match method {
+        "amm" => format!("{name}, {} modes", count("modes")),
+        "fem" => format!("{name}, {} elements", count("elements")),
+        "pim" => format!(
+            "{name}, {} nodes, {} support, {} Gauss",
+            count("nodes"),
+            count("support_nodes"),
+            count("gauss_points")
+        ),
+        _ => name,
+    }
 }
 
-/// The Campbell diagram as SVG: modes against speed, one colour per method, excitation lines
-/// dashed.
+/// The colour order of mode labels: by number, then plane (`flap`, `lag`, `axial`), so that
+/// `lag k` is colour `k - 1` in a one-plane figure, and `flap 1, lag 1, flap 2, …` take the
+/// palette in turn when both planes are drawn.
+pub fn colour_order(labels: &mut Vec<String>) {
+    fn key(label: &str) -> (usize, usize, String) {
+        let mut parts = label.rsplitn(2, ' ');
+        let number = parts.next().and_then(|n| n.parse().ok()).unwrap_or(0);
+        let kind = parts.next().unwrap_or("");
+        let rank = ["flap", "lag", "axial"]
+            .iter()
+            .position(|k| *k == kind)
+            .unwrap_or(3);
+        (number, rank, label.to_string())
+    }
+    labels.sort_by_key(|l| key(l));
+    labels.dedup();
+}
+
+/// The legend's mode entries and each label's colour.
+fn mode_colours<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut all: Vec<String> = labels.map(str::to_string).collect();
+    colour_order(&mut all);
+    all
+}
+
+fn colour_of(order: &[String], label: &str) -> usize {
+    order.iter().position(|l| l == label).unwrap_or(0)
+}
+
+/// `x` as the shortest decimal that reads back to it.
+fn short(x: f64) -> String {
+    format!("{x}")
+}
+
+/// The Campbell diagram: each tracked mode ([`crate::study::tracking`]) against speed, a
+/// colour per mode and a dash pattern per method; a weak link breaks its curve; per-revolution
+/// lines grey and labelled at their ends; crossings circled.
 pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result<String, ApiError> {
     let study = &campbell.study;
     let axes = campbell.axes;
     let t = study.time_scale;
     let x = |g: f64| speed_in(t, axes.speed, g);
     let y = |f: f64| frequency_in(t, axes.frequency, f);
-    let mut series = Vec::new();
-    for (colour, table) in response.frequencies.tables.iter().enumerate() {
-        for mode in 0..table.num_frequencies {
-            series.push(Series {
-                label: (mode == 0).then(|| method_label(table.method, &table.discretization)),
-                colour,
-                points: table
-                    .rows
-                    .iter()
-                    .filter_map(|r| r.frequencies[mode].map(|f| (x(r.speed_ratio), y(f))))
-                    .collect(),
-                dashed: false,
-            });
+    let tables = &response.frequencies.tables;
+    let colours = mode_colours(response.tracks.iter().map(|t| t.label.as_str()));
+    let mut curves = Vec::new();
+    for track in &response.tracks {
+        let table = &tables[track.table];
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for (row, point) in table.rows.iter().zip(&track.points) {
+            let value = row.frequencies.get(point.mode - 1).copied().flatten();
+            let broken = point.weak || value.is_none();
+            if broken && runs.last().is_some_and(|r| !r.is_empty()) {
+                runs.push(Vec::new());
+            }
+            if let (Some(f), Some(run)) = (value, runs.last_mut()) {
+                run.push((x(row.speed_ratio), y(f)));
+            }
         }
-    }
-    let (first, last) = (
-        study.speeds.first().map_or(0.0, |s| s.speed_ratio),
-        study.speeds.last().map_or(1.0, |s| s.speed_ratio),
-    );
-    for (i, e) in response.excitation.iter().enumerate() {
-        series.push(Series {
-            label: Some(format!("{}× per revolution", e.order)),
-            colour: i,
-            points: vec![(x(first), y(e.order * first)), (x(last), y(e.order * last))],
-            dashed: true,
+        runs.retain(|r| !r.is_empty());
+        curves.push(Curve {
+            label: track.label.clone(),
+            method: method_label(table.method, &table.discretization),
+            colour: colour_of(&colours, &track.label),
+            stroke: Stroke::of(track.table),
+            runs,
         });
     }
-    render_svg(&Chart {
-        title: format!(
-            "Campbell diagram ({} bending)",
-            study.problem.bending.as_str()
-        ),
+    // Excitation `ω = order · Ω` in the axes' units: the slope of `y(order γ)` against `x(γ)`.
+    let (g0, g1) = (0.0, 1.0);
+    let slope = |order: f64| (y(order * g1) - y(order * g0)) / (x(g1) - x(g0));
+    let guides = response
+        .excitation
+        .iter()
+        .map(|e| Guide {
+            label: format!("{}×", short(e.order)),
+            slope: slope(e.order),
+        })
+        .collect();
+    let markers: Vec<Marker> = response
+        .excitation
+        .iter()
+        .flat_map(|e| {
+            e.crossings.iter().map(move |c| Marker {
+                at: (x(c.speed_ratio), y(c.frequency)),
+                data: vec![
+                    ("order", short(e.order)),
+                    ("method", c.method.to_string()),
+                    ("label", c.label.clone()),
+                ],
+            })
+        })
+        .collect();
+    let mut legend = method_entries(tables.iter().map(|t| (t.method, &t.discretization)));
+    legend.extend(
+        colours
+            .iter()
+            .enumerate()
+            .map(|(i, l)| Entry::Colour(l.clone(), i)),
+    );
+    if !response.excitation.is_empty() {
+        legend.push(Entry::Guide("n× per revolution".into()));
+    }
+    if !markers.is_empty() {
+        legend.push(Entry::Marker("crossing".into()));
+    }
+    let model = match (study.coupling, study.lag.is_some()) {
+        (Coupling::Bending, true) => "flapwise and chordwise bending".to_string(),
+        (Coupling::Bending, false) => format!("{} bending", study.problem.bending.as_str()),
+        (coupled, _) => format!("{} model", coupled.as_str().replace('_', "–")),
+    };
+    Ok(render_svg(&Chart {
+        title: format!("Campbell diagram ({model})"),
         x_label: axes.speed.label().to_string(),
         y_label: axes.frequency.label().to_string(),
-        series,
-    })
+        panels: vec![Panel {
+            title: None,
+            curves,
+            guides,
+            markers,
+        }],
+        legend,
+        y_from_zero: true,
+    }))
 }
 
-/// The sweep as SVG: frequency against `N`, one colour per method, one curve per speed and mode
-/// (like the paper's Fig. 5).
+/// A dash-pattern entry per method, in order.
+fn method_entries<'a>(methods: impl Iterator<Item = (&'a str, &'a Value)>) -> Vec<Entry> {
+    methods
+        .enumerate()
+        .map(|(i, (m, d))| Entry::Stroke(method_label(m, d), Stroke::of(i)))
+        .collect()
+}
+
+/// The sweep: frequency against `N`, a panel per speed, a colour per mode and a dash pattern
+/// per method (like the paper's Fig. 5).
 pub fn sweep(sweep: &SweepStudy, response: &SweepResponse) -> Result<String, ApiError> {
     let unit = sweep.axes.frequency;
-    let mut series = Vec::new();
     let Some(first) = response.sweep.first() else {
-        return render_svg(&Chart {
-            title: String::new(),
-            x_label: String::new(),
-            y_label: String::new(),
-            series,
-        });
+        return Err(ApiError::invalid(
+            "/gradient_indices",
+            "a sweep needs at least one point",
+        ));
     };
-    for (colour, table) in first.frequencies.tables.iter().enumerate() {
-        for speed_index in 0..table.rows.len() {
-            for mode in 0..table.num_frequencies {
-                let points = response
-                    .sweep
-                    .iter()
-                    .filter_map(|p| {
-                        let t = p.frequencies.parameters.time_scale.map(TimeScale::new);
-                        p.frequencies.tables[colour].rows[speed_index].frequencies[mode]
-                            .map(|f| (p.gradient_index, frequency_in(t, unit, f)))
-                    })
-                    .collect();
-                series.push(Series {
-                    label: (speed_index == 0 && mode == 0)
-                        .then(|| method_label(table.method, &table.discretization)),
-                    colour,
-                    points,
-                    dashed: false,
-                });
+    let tables = &first.frequencies.tables;
+    let modes = tables.iter().map(|t| t.num_frequencies).max().unwrap_or(0);
+    let labels: Vec<String> = (1..=modes).map(|m| format!("mode {m}")).collect();
+    let speeds = tables.first().map_or(0, |t| t.rows.len());
+    let panels = (0..speeds)
+        .map(|s| {
+            let row = &tables[0].rows[s];
+            let title = match row.angular_speed {
+                Some(omega) => format!(
+                    "Ω = {} rad/s (γ = {})",
+                    short(omega),
+                    short(row.speed_ratio)
+                ),
+                None => format!("γ = {}", short(row.speed_ratio)),
+            };
+            let mut curves = Vec::new();
+            for (i, table) in tables.iter().enumerate() {
+                for (mode, label) in labels.iter().enumerate().take(table.num_frequencies) {
+                    let run = response
+                        .sweep
+                        .iter()
+                        .filter_map(|p| {
+                            let t = p.frequencies.parameters.time_scale.map(TimeScale::new);
+                            p.frequencies.tables[i].rows[s].frequencies[mode]
+                                .map(|f| (p.gradient_index, frequency_in(t, unit, f)))
+                        })
+                        .collect();
+                    curves.push(Curve {
+                        label: label.clone(),
+                        method: method_label(table.method, &table.discretization),
+                        colour: mode,
+                        stroke: Stroke::of(i),
+                        runs: vec![run],
+                    });
+                }
             }
-        }
-    }
-    render_svg(&Chart {
-        title: "Natural frequencies against the gradient index".to_string(),
-        x_label: "gradient index N [-]".to_string(),
-        y_label: unit.label().to_string(),
-        series,
-    })
-}
-
-/// Mode shapes as SVG: deflection along the beam, one colour per mode; the methods are drawn
-/// over each other (they agree to line width when converged).
-pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
-    let mut series = Vec::new();
-    let mut labelled: Vec<(usize, String)> = Vec::new();
-    let methods: Vec<&str> = {
-        let mut m: Vec<&str> = response.shapes.iter().map(|s| s.method).collect();
-        m.dedup();
-        m
-    };
-    for set in &response.shapes {
-        for m in &set.modes {
-            let speed = format!("{}", set.speed_ratio);
-            let first = !labelled
-                .iter()
-                .any(|(mode, s)| *mode == m.mode && *s == speed);
-            if first {
-                labelled.push((m.mode, speed.clone()));
-            }
-            series.push(Series {
-                label: first.then(|| format!("mode {} (γ = {speed})", m.mode)),
-                colour: labelled
-                    .iter()
-                    .position(|(mode, s)| *mode == m.mode && *s == speed)
-                    .unwrap_or(0),
-                points: response
-                    .stations
-                    .iter()
-                    .copied()
-                    .zip(m.deflection.iter().copied())
-                    .collect(),
-                dashed: false,
-            });
-        }
-    }
-    render_svg(&Chart {
-        title: format!("Mode shapes ({})", methods.join(", ").to_uppercase()),
-        x_label: "position along the beam β = x/L [-]".to_string(),
-        y_label: "deflection w/w(L) [-]".to_string(),
-        series,
-    })
-}
-/// SVG: tip transverse deflection against time, methods and models overlaid.
-pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
-    let methods: Vec<&str> = {
-        let mut m: Vec<&str> = Vec::new();
-        for h in &response.histories {
-            if !m.contains(&h.method) {
-                m.push(h.method);
-            }
-        }
-        m
-    };
-    let series = response
-        .histories
-        .iter()
-        .map(|h| {
-            let method = methods.iter().position(|m| *m == h.method).unwrap_or(0);
-            let model = usize::from(h.model == "zero_order");
-            Series {
-                label: Some(format!(
-                    "{} {}{}",
-                    h.method.to_uppercase(),
-                    h.model.replace('_', "-"),
-                    if h.diverged { " (diverged)" } else { "" }
-                )),
-                colour: 2 * method + model,
-                points: h
-                    .time
-                    .iter()
-                    .copied()
-                    .zip(h.tip_transverse.iter().copied())
-                    .collect(),
-                dashed: false,
+            Panel {
+                title: Some(title),
+                curves,
+                ..Panel::default()
             }
         })
         .collect();
-    render_svg(&Chart {
+    let mut legend = method_entries(tables.iter().map(|t| (t.method, &t.discretization)));
+    legend.extend(
+        labels
+            .iter()
+            .enumerate()
+            .map(|(i, l)| Entry::Colour(l.clone(), i)),
+    );
+    Ok(render_svg(&Chart {
+        title: "Natural frequencies against the gradient index".to_string(),
+        x_label: "gradient index N [-]".to_string(),
+        y_label: unit.label().to_string(),
+        panels,
+        legend,
+        y_from_zero: true,
+    }))
+}
+
+/// Mode shapes: deflection along the beam, a panel per speed, a colour per mode (its label)
+/// and a dash pattern per method.
+pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
+    let mut methods: Vec<(&str, &Value)> = Vec::new();
+    let mut speeds: Vec<f64> = Vec::new();
+    for set in &response.shapes {
+        if !methods
+            .iter()
+            .any(|(m, d)| *m == set.method && **d == set.discretization)
+        {
+            methods.push((set.method, &set.discretization));
+        }
+        if !speeds.contains(&set.speed_ratio) {
+            speeds.push(set.speed_ratio);
+        }
+    }
+    let colours = mode_colours(
+        response
+            .shapes
+            .iter()
+            .flat_map(|s| s.modes.iter().map(|m| m.label.as_str())),
+    );
+    let panels = speeds
+        .iter()
+        .map(|&speed| {
+            let curves = response
+                .shapes
+                .iter()
+                .filter(|s| s.speed_ratio == speed)
+                .flat_map(|set| {
+                    let i = methods
+                        .iter()
+                        .position(|(m, d)| *m == set.method && **d == set.discretization)
+                        .unwrap_or(0);
+                    let colours = &colours;
+                    set.modes.iter().map(move |m| Curve {
+                        label: m.label.clone(),
+                        method: method_label(set.method, &set.discretization),
+                        colour: colour_of(colours, &m.label),
+                        stroke: Stroke::of(i),
+                        runs: vec![
+                            response
+                                .stations
+                                .iter()
+                                .copied()
+                                .zip(m.deflection.iter().copied())
+                                .collect(),
+                        ],
+                    })
+                })
+                .collect();
+            Panel {
+                title: Some(format!("γ = {}", short(speed))),
+                curves,
+                ..Panel::default()
+            }
+        })
+        .collect();
+    let mut legend = method_entries(methods.iter().copied());
+    legend.extend(
+        colours
+            .iter()
+            .enumerate()
+            .map(|(i, l)| Entry::Colour(l.clone(), i)),
+    );
+    Ok(render_svg(&Chart {
+        title: "Mode shapes".to_string(),
+        x_label: "position along the beam β = x/L [-]".to_string(),
+        y_label: "deflection w/w(L) [-]".to_string(),
+        panels,
+        legend,
+        y_from_zero: false,
+    }))
+}
+
+/// The transient: tip transverse deflection against time, a dash pattern per method and a
+/// colour per model.
+pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
+    let mut methods: Vec<(&str, &Value)> = Vec::new();
+    let mut models: Vec<String> = Vec::new();
+    for h in &response.histories {
+        if !methods
+            .iter()
+            .any(|(m, d)| *m == h.method && **d == h.discretization)
+        {
+            methods.push((h.method, &h.discretization));
+        }
+        let model = format!("{} model", h.model.replace('_', "-"));
+        if !models.contains(&model) {
+            models.push(model);
+        }
+    }
+    let curves = response
+        .histories
+        .iter()
+        .map(|h| {
+            let i = methods
+                .iter()
+                .position(|(m, d)| *m == h.method && **d == h.discretization)
+                .unwrap_or(0);
+            let model = format!("{} model", h.model.replace('_', "-"));
+            Curve {
+                colour: models.iter().position(|m| *m == model).unwrap_or(0),
+                label: model,
+                method: method_label(h.method, &h.discretization),
+                stroke: Stroke::of(i),
+                runs: vec![
+                    h.time
+                        .iter()
+                        .copied()
+                        .zip(h.tip_transverse.iter().copied())
+                        .collect(),
+                ],
+            }
+        })
+        .collect();
+    let mut legend = method_entries(methods.iter().copied());
+    for (i, model) in models.iter().enumerate() {
+        let diverged = response
+            .histories
+            .iter()
+            .any(|h| h.diverged && format!("{} model", h.model.replace('_', "-")) == *model);
+        let text = if diverged {
+            format!("{model} (diverges)")
+        } else {
+            model.clone()
+        };
+        legend.push(Entry::Colour(text, i));
+    }
+    Ok(render_svg(&Chart {
         title: format!(
             "Spin-up to {} rad/s in {} s, N = {}",
             response.parameters["final_speed"],
@@ -200,6 +372,12 @@ pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
         ),
         x_label: "time t [s]".into(),
         y_label: "tip transverse deflection [m]".into(),
-        series,
-    })
+        panels: vec![Panel {
+            title: None,
+            curves,
+            ..Panel::default()
+        }],
+        legend,
+        y_from_zero: false,
+    }))
 }

@@ -17,8 +17,10 @@ use crate::study::{Solved, Study, unit_tip};
 pub struct Crossing {
     /// Method.
     pub method: &'static str,
-    /// Mode number, from 1.
+    /// Mode number within its plane, from 1.
     pub mode: usize,
+    /// The mode: `"lag 1"`, `"flap 2"` (its plane and number).
+    pub label: String,
     /// `γ` at the crossing.
     pub speed_ratio: f64,
     /// `ω̄ = order · γ` at the crossing.
@@ -43,6 +45,42 @@ pub struct ExcitationOut {
     pub crossings: Vec<Crossing>,
 }
 
+/// One mode followed across the speeds of one table ([`crate::study::tracking`]).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TrackOut {
+    /// The table's index in `tables`.
+    pub table: usize,
+    /// Its method.
+    pub method: &'static str,
+    /// The mode's label at the first speed (`"flap 1"`, `"lag 2"`, `"axial 1"`).
+    pub label: String,
+    /// One point per row of the table.
+    pub points: Vec<TrackPoint>,
+}
+
+/// Which mode of a row a track passes through, and how surely.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct TrackPoint {
+    /// The mode's number in the row (its index in `frequencies`, from 1).
+    pub mode: usize,
+    /// The MAC with the track's mode at the previous speed; `null` at the first.
+    pub mac: Option<f64>,
+    /// `mac` below `tracking.weak_link_mac`: the link is not trusted (and not drawn).
+    pub weak: bool,
+}
+
+/// How the modes were tracked.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Tracking {
+    /// `"mac"`: the mass-weighted modal assurance criterion between neighbouring speeds.
+    pub criterion: &'static str,
+    /// [`crate::study::tracking::WEAK_LINK_MAC`].
+    pub weak_link_mac: f64,
+    /// Stations at which bending shapes were sampled for the MAC (`null`: the coupled
+    /// models' own vectors).
+    pub stations: Option<usize>,
+}
+
 /// The data behind a Campbell diagram.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CampbellResponse {
@@ -53,11 +91,65 @@ pub struct CampbellResponse {
     pub axes: Value,
     /// The excitation lines and their crossings.
     pub excitation: Vec<ExcitationOut>,
+    /// How the modes were tracked.
+    pub tracking: Tracking,
+    /// Every table's modes followed across the speeds.
+    pub tracks: Vec<TrackOut>,
 }
 
 impl CampbellResponse {
-    /// The answer for a solved Campbell study and its crossings.
-    pub fn new(study: &Study, solved: Solved, excitation: Vec<Excitation>, axes: Axes) -> Self {
+    /// The answer for a solved Campbell study, its crossings and its modes tracked across the
+    /// speeds; the shapes sampled only for tracking are left out unless `shapes_in_answer`.
+    pub fn new(
+        study: &Study,
+        mut solved: Solved,
+        excitation: Vec<Excitation>,
+        axes: Axes,
+        shapes_in_answer: bool,
+    ) -> Self {
+        let tracks = solved
+            .tables
+            .iter()
+            .enumerate()
+            .flat_map(|(i, table)| {
+                crate::study::tracking::track_table(
+                    table,
+                    study.problem.bending,
+                    &study.profile,
+                    study.problem.tip_mass_ratio,
+                )
+                .unwrap_or_default()
+                .into_iter()
+                .map(move |t| TrackOut {
+                    table: i,
+                    method: table.discretization.method(),
+                    label: t.label,
+                    points: t
+                        .links
+                        .iter()
+                        .map(|l| TrackPoint {
+                            mode: l.mode + 1,
+                            mac: l.mac,
+                            weak: l.weak,
+                        })
+                        .collect(),
+                })
+            })
+            .collect();
+        let tracking = Tracking {
+            criterion: "mac",
+            weak_link_mac: crate::study::tracking::WEAK_LINK_MAC,
+            stations: (study.coupling == crate::coupled::Coupling::Bending)
+                .then_some(study.mode_shape_stations),
+        };
+        let mut study = study.clone();
+        if !shapes_in_answer {
+            study.mode_shape_stations = 0;
+            for row in solved.tables.iter_mut().flat_map(|t| t.rows.iter_mut()) {
+                row.shapes = None;
+            }
+        }
+        let study = &study;
         let t = study.time_scale;
         let excitation = excitation
             .into_iter()
@@ -69,6 +161,11 @@ impl CampbellResponse {
                     .map(|c| Crossing {
                         method: study.methods[c.method].method(),
                         mode: c.mode,
+                        label: format!(
+                            "{} {}",
+                            crate::study::tracking::family_name(c.family),
+                            c.mode
+                        ),
                         speed_ratio: c.speed_ratio,
                         frequency: c.frequency,
                         angular_speed: t.map(|t| t.angular_speed(c.speed_ratio)),
@@ -85,6 +182,8 @@ impl CampbellResponse {
                 "frequency": axes.frequency.as_str(),
             }),
             excitation,
+            tracking,
+            tracks,
         }
     }
 }
@@ -124,8 +223,10 @@ pub struct ShapeSet {
 /// One mode's shape.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ShapeMode {
-    /// From 1.
+    /// From 1, in ascending frequency.
     pub mode: usize,
+    /// Which mode it is: `"lag 1"`, `"flap 2"` (plane and number within the plane).
+    pub label: String,
     /// `ω̄`, `null` if unstable.
     pub frequency: Option<f64>,
     /// `w(β)/w(1)` at the stations.
@@ -158,6 +259,18 @@ pub struct ModeShapesResponse {
 }
 
 impl ModeShapesResponse {
+    /// About the size of the JSON encoding (a little over): 24 bytes per number, 256 per
+    /// mode and set for the names.
+    pub fn size_hint(&self) -> usize {
+        4096 + 24 * self.stations.len()
+            + self
+                .shapes
+                .iter()
+                .flat_map(|s| &s.modes)
+                .map(|m| 256 + 24 * (m.deflection.len() + 6))
+                .sum::<usize>()
+    }
+
     /// The shapes of a solved study, each scaled to unit tip deflection ([`unit_tip`]), with
     /// their ElastoDyn polynomials when `polynomials`.
     pub fn new(study: &Study, solved: Solved, polynomials: bool) -> Self {
@@ -166,6 +279,7 @@ impl ModeShapesResponse {
         for table in &solved.tables {
             for row in &table.rows {
                 let frequencies = row.frequencies();
+                let labels = crate::study::tracking::mode_labels(row, study.problem.bending);
                 let modes = row
                     .shapes
                     .iter()
@@ -182,6 +296,7 @@ impl ModeShapesResponse {
                             });
                         ShapeMode {
                             mode: m + 1,
+                            label: labels[m].clone(),
                             frequency: frequencies[m],
                             deflection,
                             polynomial,

@@ -19,6 +19,16 @@ pub const MAX_BISECTION_STEPS: usize = 60;
 /// crossings than that (curves that cross one line several times) is refused rather than
 /// allowed to cost more than was charged.
 pub fn crossing_work(study: &Study, orders: &[f64]) -> f64 {
+    if study.lag.is_some() {
+        return study
+            .families()
+            .iter()
+            .map(|f| crossing_work(f, orders))
+            .sum();
+    }
+    if study.coupling != Coupling::Bending {
+        return 0.0;
+    }
     let per_order: f64 = study
         .methods
         .iter()
@@ -43,8 +53,10 @@ fn single(study: &Study, d: &crate::basis::Discretization) -> SolveOptions {
 pub struct Crossing {
     /// The method's index in the study.
     pub method: usize,
-    /// Mode number, from 1.
+    /// Mode number within its plane, from 1.
     pub mode: usize,
+    /// The mode's plane.
+    pub family: crate::problem::Bending,
     /// `γ` at the crossing.
     pub speed_ratio: f64,
     /// `ω̄ = order · γ` at the crossing.
@@ -58,6 +70,43 @@ pub struct Excitation {
     pub order: f64,
     /// Crossings with every mode of every method, in speed order per mode.
     pub crossings: Vec<Crossing>,
+}
+
+/// A Campbell diagram: the study solved (both planes merged when it has two) and the
+/// crossings of every order with each plane's modes.
+pub fn diagram(
+    study: &Study,
+    cache: &ModelCache,
+    orders: &[f64],
+) -> Result<(Solved, Vec<Excitation>), StudyError> {
+    let families = study.families();
+    let mut solved = Vec::with_capacity(families.len());
+    let mut excitation: Vec<Excitation> = orders
+        .iter()
+        .map(|&order| Excitation {
+            order,
+            crossings: Vec::new(),
+        })
+        .collect();
+    for family in &families {
+        let s = crate::study::solve(family, cache)?;
+        for (all, found) in excitation
+            .iter_mut()
+            .zip(crossings(family, &s, cache, orders)?)
+        {
+            all.crossings.extend(found.crossings);
+        }
+        solved.push(s);
+    }
+    let solved = if solved.len() > 1 {
+        crate::study::merge_families(solved)
+    } else {
+        solved.pop().unwrap_or(Solved {
+            tables: Vec::new(),
+            reference: None,
+        })
+    };
+    Ok((solved, excitation))
 }
 
 /// The crossings of every order with every mode of every bending-model table of `solved`.
@@ -138,6 +187,7 @@ pub fn crossings(
                     crossings.push(Crossing {
                         method,
                         mode: mode + 1,
+                        family: study.problem.bending,
                         speed_ratio: gamma,
                         frequency: order * gamma,
                     });

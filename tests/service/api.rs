@@ -447,13 +447,17 @@ async fn coupled_models_answer_with_mode_types_and_sit_below_the_bending_model()
         assert_eq!(status, 422, "{body} -> {problem}");
         assert_eq!(problem["pointer"], pointer, "{body} -> {problem}");
     }
-    let (status, problem) = s
-        .post("/v1/campbell", &json!({"coupling": "axial_bending"}))
+    // The Campbell diagram takes the coupled models, tracked by their own vectors.
+    let (status, campbell) = s
+        .post(
+            "/v1/campbell",
+            &json!({"coupling": "axial_bending", "speed_range": {"from": 0, "to": 10, "steps": 3}}),
+        )
         .await;
-    assert_eq!(
-        (status, problem["pointer"].as_str()),
-        (422, Some("/coupling"))
-    );
+    assert_eq!(status, 200, "{campbell}");
+    assert_conforms("CampbellResponse", &campbell);
+    assert!(campbell["tracking"]["stations"].is_null());
+    assert_eq!(campbell["tracks"].as_array().unwrap().len(), 3 * 5);
 }
 
 #[tokio::test]
@@ -491,12 +495,8 @@ async fn the_transient_answers_in_json_csv_and_svg_and_refuses_what_it_cannot_do
         .sum();
     assert_eq!(lines.len(), 1 + samples);
     let (_, _, svg) = s.post_accept("/v1/transient", "image/svg+xml", &body).await;
-    let doc = roxmltree::Document::parse(&svg).expect("the SVG is XML");
-    let curves = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("polyline"))
-        .count();
-    assert!(curves >= 4, "{curves} polylines");
+    let curves = crate::figures::Figure::parse(&svg).panels[0].curves.len();
+    assert_eq!(curves, 4, "a curve per method and model");
     for (bad, pointer) in [
         (json!({"beam": {"tip_mass": 1.0}}), "/beam/tip_mass"),
         (json!({"samples": 1}), "/samples"),

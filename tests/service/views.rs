@@ -4,15 +4,13 @@
 use crate::server::*;
 use serde_json::{Value, json};
 
-/// Polylines with exactly `points` vertices (data series; the legend's samples have two).
+/// Curves with exactly `points` data points.
 fn polylines_with(svg: &str, points: usize) -> usize {
-    let doc = roxmltree::Document::parse(svg).expect("the SVG is well-formed XML");
-    doc.descendants()
-        .filter(|n| n.has_tag_name("polyline"))
-        .filter(|n| {
-            n.attribute("points")
-                .is_some_and(|p| p.split_whitespace().count() == points)
-        })
+    crate::figures::Figure::parse(svg)
+        .panels
+        .iter()
+        .flat_map(|p| &p.curves)
+        .filter(|c| c.runs.iter().map(Vec::len).sum::<usize>() == points)
         .count()
 }
 
@@ -45,7 +43,7 @@ async fn campbell_svg_has_a_series_per_method_and_mode_and_labelled_axes() {
             .any(|t| t.contains("natural frequency ω̄ = ωT [-]"))
     );
     assert!(labels.iter().any(|t| t.contains("AMM")) && labels.iter().any(|t| t.contains("PIM")));
-    assert!(labels.iter().any(|t| t.contains("1× per revolution")));
+    assert!(labels.iter().any(|t| t == "1×") && labels.iter().any(|t| t == "2×"));
     // Physical axes.
     let body = json!({"rpm_range": {"from": 0, "to": 200, "steps": 5}, "num_frequencies": 2,
                       "axes": {"frequency": "hz", "speed": "rpm"}});

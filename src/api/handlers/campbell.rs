@@ -1,4 +1,5 @@
-//! `POST /v1/campbell` (JSON by default, CSV, SVG; `?table=crossings` for the crossings' CSV).
+//! `POST /v1/campbell` (JSON by default, CSV, SVG; `?table=crossings` and `?table=tracks` for
+//! the crossings' and the tracked modes' CSV).
 
 use axum::extract::{Query, State};
 use axum::http::HeaderMap;
@@ -24,6 +25,8 @@ pub enum CsvTable {
     Frequencies,
     /// The excitation crossings.
     Crossings,
+    /// The modes tracked across the speeds.
+    Tracks,
 }
 
 /// The query string.
@@ -54,15 +57,21 @@ pub async fn handle(
     let body = state
         .run(campbell.work(), false, move |cache| {
             let study = &campbell.study;
-            let solved = crate::study::solve(study, cache)?;
+            let (solved, excitation) =
+                crate::study::campbell::diagram(study, cache, &campbell.orders)?;
             record_study(&solved);
-            let excitation =
-                crate::study::campbell::crossings(study, &solved, cache, &campbell.orders)?;
-            let response = CampbellResponse::new(study, solved, excitation, campbell.axes);
+            let response = CampbellResponse::new(
+                study,
+                solved,
+                excitation,
+                campbell.axes,
+                campbell.shapes_in_answer,
+            );
             match (format, query.table) {
                 (Format::Svg, _) => svg::campbell(&campbell, &response),
                 (Format::Csv, CsvTable::Frequencies) => Ok(csv::frequencies(&response.frequencies)),
                 (Format::Csv, CsvTable::Crossings) => Ok(csv::crossings(&response)),
+                (Format::Csv, CsvTable::Tracks) => Ok(csv::tracks(&response)),
                 // NDJSON is not offered here (`negotiate` picks among the offered forms).
                 (Format::Json | Format::Ndjson, _) => json(&response),
             }

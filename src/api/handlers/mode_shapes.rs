@@ -5,7 +5,7 @@ use axum::http::HeaderMap;
 use axum::response::Response;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::json;
+use crate::api::handlers::json_sized;
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
 use crate::api::negotiate::{Format, negotiate, respond};
@@ -31,7 +31,7 @@ pub async fn handle(
             match format {
                 Format::Svg => svg::mode_shapes(&response),
                 Format::Csv => Ok(csv::mode_shapes(&response)),
-                Format::Json | Format::Ndjson => json(&response),
+                Format::Json | Format::Ndjson => json_sized(&response, response.size_hint()),
             }
         })
         .await?;

@@ -28,6 +28,7 @@ fn default_speeds() -> Vec<f64> {
 pub const RULES: Rules = Rules {
     path: "/v1/campbell",
     fields: &[
+        "coupling",
         "excitation_orders",
         "axes",
         "mode_shapes",
@@ -35,6 +36,7 @@ pub const RULES: Rules = Rules {
     ],
     default_speeds,
     always_shapes: false,
+    both_planes: true,
 };
 
 /// A validated Campbell request.
@@ -46,6 +48,9 @@ pub struct CampbellStudy {
     pub orders: Vec<f64>,
     /// The axes.
     pub axes: Axes,
+    /// Whether the answer carries the mode shapes (asked for), or the study samples them only
+    /// to track the modes ([`crate::study::tracking::TRACKING_STATIONS`]).
+    pub shapes_in_answer: bool,
 }
 
 impl CampbellStudy {
@@ -58,7 +63,32 @@ impl CampbellStudy {
 
 /// The Campbell study of a body.
 pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, ApiError> {
-    let study = request.study(&RULES, limits, None)?;
+    let mut study = request.study(&RULES, limits, None)?;
+    let shapes_in_answer = study.mode_shape_stations > 0;
+    if study.coupling == crate::coupled::Coupling::Bending && !shapes_in_answer {
+        // Bending modes are tracked by their shapes (coupled ones by their vectors), sampled
+        // at up to TRACKING_STATIONS stations within the mode-shape values' limit, and at no
+        // fewer than 4 per mode (fewer cannot tell the highest modes apart).
+        let per_station = study.families().len()
+            * study.speeds.len()
+            * study.methods.len()
+            * study.num_frequencies;
+        let fits = limits.max_mode_shape_values / per_station.max(1);
+        let needed = 4 * study.num_frequencies + 1;
+        if fits < needed {
+            return Err(ApiError::too_much_work(
+                "/num_frequencies",
+                format!(
+                    "tracking the modes samples each one's shape at {needed} stations or more: \
+                     planes × speeds × methods × modes × stations = {} exceeds the mode-shape \
+                     values' limit {}; use fewer speeds, methods or modes",
+                    per_station * needed,
+                    limits.max_mode_shape_values
+                ),
+            ));
+        }
+        study.mode_shape_stations = fits.min(crate::study::tracking::TRACKING_STATIONS);
+    }
     let orders = request.excitation_orders.clone().unwrap_or_default();
     if orders.len() > limits.max_excitation_orders {
         return Err(ApiError::too_much_work(
@@ -83,6 +113,7 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
         study,
         orders,
         axes,
+        shapes_in_answer,
     };
     if campbell.work() > limits.max_work {
         return Err(ApiError::too_much_work(

@@ -17,6 +17,7 @@ pub const RULES: Rules = Rules {
     ],
     default_speeds: paper_speeds,
     always_shapes: false,
+    both_planes: true,
 };
 
 /// The study of a `/v1/frequencies` body.

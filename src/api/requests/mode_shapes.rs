@@ -12,6 +12,7 @@ pub const RULES: Rules = Rules {
     fields: &["mode_shape_stations", "polynomials"],
     default_speeds: paper_speeds,
     always_shapes: true,
+    both_planes: true,
 };
 
 /// The study of a `/v1/mode-shapes` body.

@@ -21,6 +21,7 @@ pub const RULES: Rules = Rules {
     ],
     default_speeds: paper_speeds,
     always_shapes: false,
+    both_planes: false,
 };
 
 /// A validated sweep: one study per gradient index.

@@ -1,0 +1,346 @@
+//! Mode tracking across speeds by the modal assurance criterion (`docs/model.md` §11), so that
+//! a Campbell curve follows one physical mode through crossings and veerings rather than the
+//! n-th lowest eigenvalue.
+//!
+//! Each mode is a [`ModeVector`]: orthonormal columns in coordinates where the plain inner
+//! product is the mass-weighted one (`∫ m w_a w_b dβ + μ w_a(1) w_b(1)` for a bending shape;
+//! `qᵀ M q` for a coupled mode, in the coordinates `Lᵀ q` of `M = L Lᵀ`). A real mode has one
+//! column; a gyroscopic mode, whose shape is complex, the two that span its real and imaginary
+//! parts. The MAC of two modes is the squared cosine of the smallest angle between their
+//! spans, `σ_max(AᵀB)²`, which for one column each is the classical
+//! `(aᵀb)² / ((aᵀa)(bᵀb))`. Modes of different planes (`block`: flap, lag) are orthogonal by
+//! construction: their MAC is zero.
+//!
+//! Neighbouring speeds are linked greedily: the pair of largest MAC first, then the largest
+//! among the rest. A link whose MAC is below [`WEAK_LINK_MAC`] is kept but flagged weak: the
+//! shapes changed too much between the two speeds to say which mode is which (a veering
+//! sampled too coarsely, or a mode entering the solved window from above), and the figures
+//! do not join the two points.
+
+use crate::problem::Bending;
+use crate::profile::Profile;
+use crate::study::{MethodTable, ModalRow, mode_type};
+
+/// Links with a MAC below this are weak: flagged in the answers and not drawn as a line.
+pub const WEAK_LINK_MAC: f64 = 0.8;
+
+/// Stations at which a Campbell diagram samples bending shapes for tracking when the request
+/// asks for no shapes of its own.
+pub const TRACKING_STATIONS: usize = 61;
+
+/// A mode for the MAC: orthonormal columns, and the plane (`block`) they live in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeVector {
+    /// Modes of different blocks are orthogonal.
+    pub block: usize,
+    /// Orthonormal columns (one for a real mode, two for a complex one).
+    pub columns: Vec<Vec<f64>>,
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+impl ModeVector {
+    /// The span of `columns`, orthonormalised (Gram–Schmidt, twice); a column that adds no
+    /// direction is dropped.
+    pub fn new(block: usize, columns: Vec<Vec<f64>>) -> Self {
+        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(columns.len());
+        for mut c in columns {
+            let scale = dot(&c, &c).sqrt();
+            for _ in 0..2 {
+                for b in &basis {
+                    let p = dot(&c, b);
+                    c.iter_mut().zip(b).for_each(|(x, y)| *x -= p * y);
+                }
+            }
+            let norm = dot(&c, &c).sqrt();
+            if norm > 1e-10 * scale && norm > 0.0 {
+                c.iter_mut().for_each(|x| *x /= norm);
+                basis.push(c);
+            }
+        }
+        Self {
+            block,
+            columns: basis,
+        }
+    }
+
+    /// A bending shape sampled at stations, weighted by `weights` ([`shape_weights`]).
+    pub fn from_shape(block: usize, shape: &[f64], weights: &[f64]) -> Self {
+        Self::new(
+            block,
+            vec![
+                shape
+                    .iter()
+                    .zip(weights)
+                    .map(|(w, m)| w * m.sqrt())
+                    .collect(),
+            ],
+        )
+    }
+}
+
+/// The MAC of two modes (module docs): in `[0, 1]`, 1 for the same span.
+pub fn mac(a: &ModeVector, b: &ModeVector) -> f64 {
+    if a.block != b.block || a.columns.is_empty() || b.columns.is_empty() {
+        return 0.0;
+    }
+    // G = AᵀB is at most 2×2; σ_max² is the largest eigenvalue of G Gᵀ.
+    let g: Vec<Vec<f64>> = a
+        .columns
+        .iter()
+        .map(|x| b.columns.iter().map(|y| dot(x, y)).collect())
+        .collect();
+    let ggt = |i: usize, j: usize| dot(&g[i], &g[j]);
+    let value = if g.len() == 1 {
+        ggt(0, 0)
+    } else {
+        let (p, q, r) = (ggt(0, 0), ggt(0, 1), ggt(1, 1));
+        0.5 * (p + r) + (0.25 * (p - r) * (p - r) + q * q).sqrt()
+    };
+    value.clamp(0.0, 1.0)
+}
+
+/// Quadrature weights of the mass inner product at `stations` evenly spaced stations: the
+/// trapezoidal rule times the section's relative mass `m(β)`, plus the tip mass `μ` at the
+/// tip.
+pub fn shape_weights(stations: usize, profile: &Profile, tip_mass_ratio: f64) -> Vec<f64> {
+    let beta = crate::solve::stations(stations);
+    let h = if stations > 1 {
+        1.0 / (stations - 1) as f64
+    } else {
+        1.0
+    };
+    beta.iter()
+        .enumerate()
+        .map(|(j, &b)| {
+            let end = j == 0 || j + 1 == stations;
+            let w = if end { 0.5 * h } else { h } * profile.mass(b);
+            if j + 1 == stations {
+                w + tip_mass_ratio
+            } else {
+                w
+            }
+        })
+        .collect()
+}
+
+/// What each mode of a row is, family by family: `"flap 2"` is the second-lowest flapwise
+/// mode at that speed, `"lag 1"` the lowest chordwise (in-plane) one, `"axial 1"` the lowest
+/// mode of a coupled model whose kinetic energy is mostly axial.
+pub fn mode_labels(row: &ModalRow, bending: Bending) -> Vec<String> {
+    let kinds: Vec<&'static str> = (0..row.eigenvalues.len())
+        .map(|m| {
+            if let Some(families) = &row.families {
+                family_name(families[m])
+            } else if let Some(a) = &row.axial_fractions {
+                match mode_type(a[m]) {
+                    "axial" => "axial",
+                    _ => family_name(bending),
+                }
+            } else {
+                family_name(bending)
+            }
+        })
+        .collect();
+    let mut counts: Vec<(&str, usize)> = Vec::new();
+    kinds
+        .iter()
+        .map(|&kind| {
+            let n = match counts.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, n)) => {
+                    *n += 1;
+                    *n
+                }
+                None => {
+                    counts.push((kind, 1));
+                    1
+                }
+            };
+            format!("{kind} {n}")
+        })
+        .collect()
+}
+
+/// `"flap"` or `"lag"`.
+pub fn family_name(bending: Bending) -> &'static str {
+    match bending {
+        Bending::Flapwise => "flap",
+        Bending::Chordwise => "lag",
+    }
+}
+
+/// One speed's link of a track.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// The mode's index in that speed's row.
+    pub mode: usize,
+    /// The MAC with the track's mode at the previous speed (`None` at the first speed).
+    pub mac: Option<f64>,
+    /// `mac < WEAK_LINK_MAC`.
+    pub weak: bool,
+}
+
+/// One mode followed across the speeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    /// The mode's label at the first speed ([`mode_labels`]).
+    pub label: String,
+    /// One link per speed, in speed order.
+    pub links: Vec<Link>,
+}
+
+/// Follows every mode of the first speed across the rest: at each step the greedy
+/// largest-MAC assignment between the previous speed's modes and the next one's.
+pub fn track(rows: &[Vec<ModeVector>], labels: &[String]) -> Vec<Track> {
+    let Some(first) = rows.first() else {
+        return Vec::new();
+    };
+    let mut tracks: Vec<Track> = (0..first.len())
+        .map(|m| Track {
+            label: labels
+                .get(m)
+                .cloned()
+                .unwrap_or_else(|| format!("mode {}", m + 1)),
+            links: vec![Link {
+                mode: m,
+                mac: None,
+                weak: false,
+            }],
+        })
+        .collect();
+    for pair in rows.windows(2) {
+        let (before, after) = (&pair[0], &pair[1]);
+        let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+        for (t, track) in tracks.iter().enumerate() {
+            let from = track.links.last().map_or(t, |l| l.mode);
+            let Some(a) = before.get(from) else { continue };
+            for (j, b) in after.iter().enumerate() {
+                candidates.push((mac(a, b), t, j));
+            }
+        }
+        // Largest MAC first; ties to the nearer index, then the lower track (deterministic).
+        candidates.sort_by(|x, y| {
+            y.0.total_cmp(&x.0)
+                .then_with(|| x.1.abs_diff(x.2).cmp(&y.1.abs_diff(y.2)))
+                .then_with(|| x.1.cmp(&y.1))
+        });
+        let mut taken_track = vec![false; tracks.len()];
+        let mut taken_mode = vec![false; after.len()];
+        let mut chosen: Vec<Option<(usize, f64)>> = vec![None; tracks.len()];
+        for (value, t, j) in candidates {
+            if !taken_track[t] && !taken_mode[j] {
+                taken_track[t] = true;
+                taken_mode[j] = true;
+                chosen[t] = Some((j, value));
+            }
+        }
+        for (track, choice) in tracks.iter_mut().zip(chosen) {
+            // Every track has a partner while the rows have equal lengths (they do: one
+            // table's rows all hold its `num_frequencies`).
+            let (mode, value) = choice.unwrap_or((track.links.len(), 0.0));
+            track.links.push(Link {
+                mode,
+                mac: Some(value),
+                weak: value < WEAK_LINK_MAC,
+            });
+        }
+    }
+    tracks
+}
+
+/// The tracks of one solved table: bending shapes weighted by [`shape_weights`] (one block
+/// per family), coupled modes by their own vectors. `None` when the rows carry neither.
+pub fn track_table(
+    table: &MethodTable,
+    bending: Bending,
+    profile: &Profile,
+    tip_mass_ratio: f64,
+) -> Option<Vec<Track>> {
+    let first = table.rows.first()?;
+    let vectors: Vec<Vec<ModeVector>> = if first.vectors.is_some() {
+        table
+            .rows
+            .iter()
+            .map(|r| r.vectors.clone().unwrap_or_default())
+            .collect()
+    } else {
+        let stations = first.shapes.as_ref()?.first()?.len();
+        let weights = shape_weights(stations, profile, tip_mass_ratio);
+        table
+            .rows
+            .iter()
+            .map(|r| {
+                let shapes = r.shapes.as_deref().unwrap_or_default();
+                shapes
+                    .iter()
+                    .enumerate()
+                    .map(|(m, w)| {
+                        let block = r
+                            .families
+                            .as_ref()
+                            .map_or(0, |f| usize::from(f[m] == Bending::Chordwise));
+                        ModeVector::from_shape(block, w, &weights)
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    Some(track(&vectors, &mode_labels(first, bending)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_mac_is_the_classical_one_for_real_modes_and_zero_across_planes() {
+        let a = ModeVector::new(0, vec![vec![1.0, 2.0, 2.0]]);
+        let b = ModeVector::new(0, vec![vec![2.0, 0.0, 1.0]]);
+        // (aᵀb)² / (|a|²|b|²) = 16 / (9 · 5).
+        assert!((mac(&a, &b) - 16.0 / 45.0).abs() < 1e-15);
+        assert!((mac(&a, &a) - 1.0).abs() < 1e-15);
+        let other_plane = ModeVector::new(1, vec![vec![1.0, 2.0, 2.0]]);
+        assert_eq!(mac(&a, &other_plane), 0.0);
+    }
+
+    #[test]
+    fn a_complex_mode_matches_its_span_whatever_its_phase() {
+        let (re, im) = (vec![1.0, 0.0, 1.0, 0.0], vec![0.0, 1.0, 0.0, -1.0]);
+        let a = ModeVector::new(0, vec![re.clone(), im.clone()]);
+        // The same mode times e^{iθ}: another basis of the same plane.
+        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+        let rotated: Vec<Vec<f64>> = vec![
+            re.iter().zip(&im).map(|(r, i)| c * r - s * i).collect(),
+            re.iter().zip(&im).map(|(r, i)| s * r + c * i).collect(),
+        ];
+        let b = ModeVector::new(0, rotated);
+        assert!((mac(&a, &b) - 1.0).abs() < 1e-14);
+        // A real vector inside the plane has MAC 1 with it; one orthogonal to it, 0.
+        assert!((mac(&a, &ModeVector::new(0, vec![re])) - 1.0).abs() < 1e-14);
+        let out = ModeVector::new(0, vec![vec![1.0, 0.0, -1.0, 0.0]]);
+        assert!(mac(&a, &out) < 1e-28);
+    }
+
+    #[test]
+    fn tracks_follow_shapes_through_a_swap_and_flag_an_unrelated_link() {
+        let e = |i: usize| {
+            let mut v = vec![0.0; 3];
+            v[i] = 1.0;
+            ModeVector::new(0, vec![v])
+        };
+        // Speed 0: modes e0, e1; speed 1: swapped; speed 2: e1 and a new e2.
+        let rows = vec![vec![e(0), e(1)], vec![e(1), e(0)], vec![e(1), e(2)]];
+        let labels = ["lag 1".to_string(), "lag 2".to_string()];
+        let tracks = track(&rows, &labels);
+        let modes: Vec<Vec<usize>> = tracks
+            .iter()
+            .map(|t| t.links.iter().map(|l| l.mode).collect())
+            .collect();
+        assert_eq!(modes, [vec![0, 1, 1], vec![1, 0, 0]]);
+        assert_eq!(tracks[0].links[1].mac, Some(1.0));
+        assert!(!tracks[1].links[2].weak && tracks[0].links[2].weak);
+        assert_eq!(tracks[0].links[2].mac, Some(0.0));
+    }
+}

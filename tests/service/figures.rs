@@ -1,0 +1,515 @@
+//! The SVG figures, parsed and checked against the JSON of the same request, as a reader of
+//! the figure would check them: every curve's points where the axes' ticks say the data is
+//! (in floating point), crossings circled where the JSON lists them, a colour per mode and a
+//! dash pattern per method, the legend inside the canvas and clear of every curve.
+
+use crate::server::*;
+use serde_json::{Value, json};
+
+/// What a reader sees in one of the service's SVG figures.
+pub struct Figure {
+    pub width: f64,
+    pub height: f64,
+    pub panels: Vec<PanelView>,
+    /// `(x, y, width, height)` of the legend's frame.
+    pub legend: Option<(f64, f64, f64, f64)>,
+    /// Each legend entry's text and its estimated right end.
+    pub legend_texts: Vec<(String, f64, f64)>,
+    /// `(dash pattern, text)` of the legend's line samples.
+    pub legend_strokes: Vec<(Option<String>, String)>,
+    pub texts: Vec<String>,
+}
+
+/// One plotting area: the tick-fitted maps and what is drawn in it.
+pub struct PanelView {
+    pub title: Option<String>,
+    /// `pixel = a + b · value` for x and y, fitted to the ticks.
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+    pub curves: Vec<CurveView>,
+    pub crossings: Vec<(f64, f64, String, String)>,
+    pub excitation_labels: Vec<String>,
+}
+
+pub struct CurveView {
+    pub label: String,
+    pub method: String,
+    pub stroke: String,
+    pub colour: String,
+    pub dasharray: Option<String>,
+    /// Vertices (the data points), run by run.
+    pub runs: Vec<Vec<(f64, f64)>>,
+}
+
+fn number(node: roxmltree::Node, name: &str) -> f64 {
+    node.attribute(name)
+        .unwrap_or_else(|| panic!("{name} missing"))
+        .parse()
+        .unwrap()
+}
+
+/// Least-squares `pixel = a + b · value` through the ticks, which must fit it to 0.01 px.
+fn fit(ticks: &[(f64, f64)]) -> (f64, f64) {
+    assert!(ticks.len() >= 2, "an axis needs two ticks: {ticks:?}");
+    let n = ticks.len() as f64;
+    let (sv, sp) = ticks
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (v, p)| (a + v, b + p));
+    let (mv, mp) = (sv / n, sp / n);
+    let b = ticks.iter().map(|(v, p)| (v - mv) * (p - mp)).sum::<f64>()
+        / ticks.iter().map(|(v, _)| (v - mv) * (v - mv)).sum::<f64>();
+    let a = mp - b * mv;
+    for (v, p) in ticks {
+        assert!((a + b * v - p).abs() < 0.01, "tick {v} at {p} off the axis");
+    }
+    (a, b)
+}
+
+/// The vertices of a path written as `M`, `L` and cubic `C` segments (the end points are the
+/// data; `l0 0` draws a lone point).
+fn vertices(d: &str) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut command = ' ';
+    let mut numbers: Vec<f64> = Vec::new();
+    let flush = |command: char, numbers: &mut Vec<f64>, runs: &mut Vec<Vec<(f64, f64)>>| {
+        match command {
+            'M' => runs.push(vec![(numbers[0], numbers[1])]),
+            'L' => runs.last_mut().unwrap().push((numbers[0], numbers[1])),
+            'C' => runs.last_mut().unwrap().push((numbers[4], numbers[5])),
+            'l' | ' ' => {}
+            other => panic!("unexpected path command {other}"),
+        }
+        numbers.clear();
+    };
+    for token in d.split(' ') {
+        let mut chars = token.chars();
+        let first = chars.next().unwrap();
+        let rest = if first.is_ascii_alphabetic() {
+            flush(command, &mut numbers, &mut runs);
+            command = first;
+            chars.as_str()
+        } else {
+            token
+        };
+        if !rest.is_empty() {
+            numbers.push(rest.parse().unwrap());
+        }
+    }
+    flush(command, &mut numbers, &mut runs);
+    runs
+}
+
+impl Figure {
+    pub fn parse(svg: &str) -> Self {
+        let doc = roxmltree::Document::parse(svg).expect("the SVG is well-formed XML");
+        let root = doc.root_element();
+        let class = |n: &roxmltree::Node, c: &str| n.attribute("class") == Some(c);
+        let panels = root
+            .descendants()
+            .filter(|n| class(n, "panel"))
+            .map(|panel| {
+                let ticks = |c: &str, vertical: bool| -> Vec<(f64, f64)> {
+                    panel
+                        .descendants()
+                        .filter(|n| class(n, c))
+                        .map(|g| {
+                            let line = g.children().find(|n| n.has_tag_name("line")).unwrap();
+                            let text = g.children().find(|n| n.has_tag_name("text")).unwrap();
+                            let value: f64 = text.text().unwrap().parse().unwrap();
+                            let at = if vertical {
+                                number(line, "x1")
+                            } else {
+                                number(line, "y1")
+                            };
+                            (value, at)
+                        })
+                        .collect()
+                };
+                let title = panel
+                    .prev_sibling_element()
+                    .filter(|n| class(n, "panel-title"))
+                    .and_then(|n| n.text().map(str::to_string));
+                PanelView {
+                    title,
+                    x: fit(&ticks("x-tick", true)),
+                    y: fit(&ticks("y-tick", false)),
+                    curves: panel
+                        .descendants()
+                        .filter(|n| class(n, "curve"))
+                        .map(|c| CurveView {
+                            label: c.attribute("data-label").unwrap().to_string(),
+                            method: c.attribute("data-method").unwrap().to_string(),
+                            stroke: c.attribute("data-stroke").unwrap().to_string(),
+                            colour: c.attribute("stroke").unwrap().to_string(),
+                            dasharray: c.attribute("stroke-dasharray").map(str::to_string),
+                            runs: vertices(c.attribute("d").unwrap()),
+                        })
+                        .collect(),
+                    crossings: panel
+                        .descendants()
+                        .filter(|n| class(n, "crossing"))
+                        .map(|c| {
+                            (
+                                number(c, "cx"),
+                                number(c, "cy"),
+                                c.attribute("data-order").unwrap().to_string(),
+                                c.attribute("data-label").unwrap().to_string(),
+                            )
+                        })
+                        .collect(),
+                    excitation_labels: panel
+                        .descendants()
+                        .filter(|n| class(n, "excitation-label"))
+                        .filter_map(|n| n.text().map(str::to_string))
+                        .collect(),
+                }
+            })
+            .collect();
+        let legend_node = root.descendants().find(|n| class(n, "legend"));
+        let legend = legend_node.and_then(|l| {
+            l.children().find(|n| class(n, "legend-box")).map(|r| {
+                (
+                    number(r, "x"),
+                    number(r, "y"),
+                    number(r, "width"),
+                    number(r, "height"),
+                )
+            })
+        });
+        let entries = || {
+            legend_node
+                .into_iter()
+                .flat_map(|l| l.children().filter(|n| class(n, "legend-entry")))
+        };
+        let legend_texts = entries()
+            .filter_map(|e| e.children().find(|n| n.has_tag_name("text")))
+            .map(|t| {
+                let text = t.text().unwrap_or("").to_string();
+                // The service's own layout estimate of a character (0.62 em at 14 px).
+                let right = number(t, "x") + text.chars().count() as f64 * 0.62 * 14.0;
+                (text, number(t, "y"), right)
+            })
+            .collect();
+        let legend_strokes = entries()
+            .filter_map(|e| {
+                let path = e.children().find(|n| n.has_tag_name("path"))?;
+                let text = e.children().find(|n| n.has_tag_name("text"))?;
+                Some((
+                    path.attribute("stroke-dasharray").map(str::to_string),
+                    text.text().unwrap_or("").to_string(),
+                ))
+            })
+            .collect();
+        Self {
+            width: number(root, "width"),
+            height: number(root, "height"),
+            panels,
+            legend,
+            legend_texts,
+            legend_strokes,
+            texts: root
+                .descendants()
+                .filter(|n| n.has_tag_name("text"))
+                .filter_map(|n| n.text().map(str::to_string))
+                .collect(),
+        }
+    }
+
+    /// The layout rules every figure keeps: the legend inside the canvas with its texts, and
+    /// no curve vertex or crossing under it; each method one dash pattern, the legend's sample
+    /// of it the same; each mode label one colour and no two labels the same colour.
+    pub fn assert_layout(&self) {
+        let (lx, ly, lw, lh) = self.legend.expect("a legend");
+        assert!(lx >= 0.0 && ly >= 0.0 && lx + lw <= self.width && ly + lh <= self.height);
+        for (text, y, right) in &self.legend_texts {
+            assert!(
+                *right <= lx + lw && *y <= ly + lh,
+                "{text} leaves the legend"
+            );
+        }
+        let mut colours: Vec<(String, String)> = Vec::new();
+        let mut strokes: Vec<(String, Option<String>, String)> = Vec::new();
+        for panel in &self.panels {
+            for c in &panel.curves {
+                for &(x, y) in c.runs.iter().flatten() {
+                    assert!(
+                        !(x >= lx && x <= lx + lw && y >= ly && y <= ly + lh),
+                        "a point of {} is under the legend",
+                        c.label
+                    );
+                }
+                match colours.iter().find(|(l, _)| *l == c.label) {
+                    Some((_, colour)) => assert_eq!(*colour, c.colour, "{}", c.label),
+                    None => {
+                        assert!(
+                            colours.iter().all(|(_, colour)| *colour != c.colour),
+                            "{} shares a colour",
+                            c.label
+                        );
+                        colours.push((c.label.clone(), c.colour.clone()));
+                    }
+                }
+                match strokes.iter().find(|(m, _, _)| *m == c.method) {
+                    Some((_, dash, name)) => {
+                        assert_eq!((dash, name), (&c.dasharray, &c.stroke), "{}", c.method)
+                    }
+                    None => {
+                        assert!(
+                            strokes
+                                .iter()
+                                .all(|(_, d, n)| *d != c.dasharray && *n != c.stroke)
+                        );
+                        strokes.push((c.method.clone(), c.dasharray.clone(), c.stroke.clone()));
+                    }
+                }
+            }
+            for &(x, y, _, _) in &panel.crossings {
+                assert!(!(x >= lx && x <= lx + lw && y >= ly && y <= ly + lh));
+            }
+        }
+        for (method, dash, _) in &strokes {
+            assert!(
+                self.legend_strokes
+                    .iter()
+                    .any(|(d, text)| text == method && d == dash),
+                "the legend draws {method} as the curves do"
+            );
+        }
+    }
+}
+
+impl PanelView {
+    pub fn at(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (self.x.0 + self.x.1 * x, self.y.0 + self.y.1 * y)
+    }
+
+    fn curve(&self, label: &str, method_prefix: &str) -> &CurveView {
+        self.curves
+            .iter()
+            .find(|c| c.label == label && c.method.starts_with(method_prefix))
+            .unwrap_or_else(|| panic!("no curve {label} of {method_prefix}"))
+    }
+}
+
+/// Every vertex of `got` within 0.01 px of the data mapped by the panel's axes.
+fn assert_points(panel: &PanelView, got: &[(f64, f64)], data: &[(f64, f64)], what: &str) {
+    assert_eq!(got.len(), data.len(), "{what}: points");
+    for (g, d) in got.iter().zip(data) {
+        let want = panel.at(*d);
+        assert!(
+            (g.0 - want.0).abs() < 0.01 && (g.1 - want.1).abs() < 0.01,
+            "{what}: {g:?} drawn, {want:?} from the data {d:?}"
+        );
+    }
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+/// The speed and frequency of a row in the axes' units.
+fn in_units(row: &Value, m: usize, speed: &str, frequency: &str) -> Option<(f64, f64)> {
+    let x = match speed {
+        "speed_ratio" => f(&row["speed_ratio"]),
+        "rad_s" => f(&row["angular_speed"]),
+        _ => f(&row["rpm"]),
+    };
+    let key = match frequency {
+        "dimensionless" => "frequencies",
+        "rad_s" => "frequencies_rad_s",
+        _ => "frequencies_hz",
+    };
+    row[key][m].as_f64().map(|y| (x, y))
+}
+
+#[tokio::test]
+async fn campbell_curves_follow_the_tracks_and_crossings_are_circled_in_every_unit() {
+    let s = Server::start().await;
+    for speed in ["speed_ratio", "rad_s", "rpm"] {
+        for frequency in ["dimensionless", "rad_s", "hz"] {
+            let body = json!({"speed_range": {"from": 0, "to": 12, "steps": 13},
+                              "num_frequencies": 3, "excitation_orders": [1, 2, 3],
+                              "axes": {"speed": speed, "frequency": frequency}});
+            let (status, json) = s.post("/v1/campbell", &body).await;
+            assert_eq!(status, 200, "{json}");
+            let (status, _, svg) = s.post_accept("/v1/campbell", "image/svg+xml", &body).await;
+            assert_eq!(status, 200);
+            let figure = Figure::parse(&svg);
+            figure.assert_layout();
+            let panel = &figure.panels[0];
+            let tables = json["tables"].as_array().unwrap();
+            let tracks = json["tracks"].as_array().unwrap();
+            assert_eq!(panel.curves.len(), tracks.len());
+            for track in tracks {
+                let table = &tables[track["table"].as_u64().unwrap() as usize];
+                let rows = table["rows"].as_array().unwrap();
+                let data: Vec<(f64, f64)> = rows
+                    .iter()
+                    .zip(track["points"].as_array().unwrap())
+                    .filter_map(|(row, p)| {
+                        in_units(
+                            row,
+                            p["mode"].as_u64().unwrap() as usize - 1,
+                            speed,
+                            frequency,
+                        )
+                    })
+                    .collect();
+                let label = track["label"].as_str().unwrap();
+                let method = table["method"].as_str().unwrap().to_uppercase();
+                let curve = panel.curve(label, &method);
+                let got: Vec<(f64, f64)> = curve.runs.iter().flatten().copied().collect();
+                assert_points(panel, &got, &data, &format!("{method} {label}"));
+            }
+            let mut crossings = 0;
+            for e in json["excitation"].as_array().unwrap() {
+                let order = f(&e["order"]).to_string();
+                assert!(
+                    panel.excitation_labels.contains(&format!("{order}×")),
+                    "{order}× labelled: {:?}",
+                    panel.excitation_labels
+                );
+                for c in e["crossings"].as_array().unwrap() {
+                    crossings += 1;
+                    let row = json!({"speed_ratio": c["speed_ratio"], "angular_speed": c["angular_speed"],
+                                     "rpm": c["rpm"], "frequencies": [c["frequency"]],
+                                     "frequencies_rad_s": [f(&c["angular_speed"]) * f(&e["order"])],
+                                     "frequencies_hz": [c["frequency_hz"]]});
+                    let want = panel.at(in_units(&row, 0, speed, frequency).unwrap());
+                    assert!(
+                        panel.crossings.iter().any(|&(x, y, ref o, ref l)| {
+                            (x - want.0).abs() < 0.01
+                                && (y - want.1).abs() < 0.01
+                                && *o == order
+                                && l == c["label"].as_str().unwrap()
+                        }),
+                        "crossing {c} circled at {want:?}"
+                    );
+                }
+            }
+            assert!(crossings >= 3, "the 1×, 2× and 3× lines cross lag 1");
+            assert_eq!(panel.crossings.len(), crossings);
+            let label = |unit: &str| figure.texts.iter().any(|t| t.contains(unit));
+            assert!(label(match speed {
+                "speed_ratio" => "[-]",
+                "rad_s" => "[rad/s]",
+                _ => "[rev/min]",
+            }));
+            assert!(label(match frequency {
+                "dimensionless" => "ω̄ = ωT [-]",
+                "rad_s" => "ω [rad/s]",
+                _ => "[Hz]",
+            }));
+        }
+    }
+}
+
+#[tokio::test]
+async fn mode_shape_figures_have_a_panel_per_speed_and_a_colour_per_mode() {
+    let s = Server::start().await;
+    for body in [
+        json!({"speed_ratios": [0, 5], "num_frequencies": 3, "mode_shape_stations": 41}),
+        // Both planes of a blade-like table: flap and lag labels, six colours.
+        json!({"beam": {"length": 10, "hub_radius": 0.5}, "bending": "both", "rpm": [0, 30],
+               "num_frequencies": 3, "sections": table_sections()}),
+    ] {
+        let (status, json) = s.post("/v1/mode-shapes", &body).await;
+        assert_eq!(status, 200, "{json}");
+        assert_conforms("ModeShapesResponse", &json);
+        let (_, _, svg) = s
+            .post_accept("/v1/mode-shapes", "image/svg+xml", &body)
+            .await;
+        let figure = Figure::parse(&svg);
+        figure.assert_layout();
+        assert_eq!(figure.panels.len(), 2, "one panel per speed");
+        let stations: Vec<f64> = json["stations"].as_array().unwrap().iter().map(f).collect();
+        for set in json["shapes"].as_array().unwrap() {
+            let gamma = f(&set["speed_ratio"]);
+            let panel = figure
+                .panels
+                .iter()
+                .find(|p| p.title.as_deref() == Some(&format!("γ = {gamma}")))
+                .unwrap_or_else(|| panic!("a panel for γ = {gamma}"));
+            for m in set["modes"].as_array().unwrap() {
+                let data: Vec<(f64, f64)> = stations
+                    .iter()
+                    .copied()
+                    .zip(m["deflection"].as_array().unwrap().iter().map(f))
+                    .collect();
+                let method = set["method"].as_str().unwrap().to_uppercase();
+                let curve = panel.curve(m["label"].as_str().unwrap(), &method);
+                assert_points(panel, &curve.runs[0], &data, &method);
+            }
+        }
+    }
+}
+
+#[tokio::test]
+async fn sweep_and_transient_figures_draw_their_data() {
+    let s = Server::start().await;
+    for frequency in ["dimensionless", "rad_s", "hz"] {
+        let body = json!({"speed_ratios": [0, 3], "num_frequencies": 2,
+                          "gradient_indices": [0, 0.5, 1, 2, 5, 10],
+                          "axes": {"frequency": frequency}});
+        let (_, json) = s.post("/v1/sweeps/gradient-index", &body).await;
+        let (_, _, svg) = s
+            .post_accept("/v1/sweeps/gradient-index", "image/svg+xml", &body)
+            .await;
+        let figure = Figure::parse(&svg);
+        figure.assert_layout();
+        assert_eq!(figure.panels.len(), 2, "one panel per speed");
+        let sweep = json["sweep"].as_array().unwrap();
+        for (speed, panel) in figure.panels.iter().enumerate() {
+            for (t, table) in sweep[0]["tables"].as_array().unwrap().iter().enumerate() {
+                for mode in 0..2 {
+                    let data: Vec<(f64, f64)> = sweep
+                        .iter()
+                        .map(|p| {
+                            let row = &p["tables"][t]["rows"][speed];
+                            (
+                                f(&p["gradient_index"]),
+                                in_units(row, mode, "speed_ratio", frequency).unwrap().1,
+                            )
+                        })
+                        .collect();
+                    let method = table["method"].as_str().unwrap().to_uppercase();
+                    let curve = panel.curve(&format!("mode {}", mode + 1), &method);
+                    assert_points(panel, &curve.runs[0], &data, &method);
+                }
+            }
+        }
+    }
+    let body = json!({"material": {"gradient_index": 2},
+                      "methods": [{"method": "fem", "elements": 8}, {"method": "pim", "nodes": 9}],
+                      "spin_up": {"final_speed": 5.0, "ramp_time": 15.0, "duration": 30.0},
+                      "samples": 121});
+    let (_, json) = s.post("/v1/transient", &body).await;
+    let (_, _, svg) = s.post_accept("/v1/transient", "image/svg+xml", &body).await;
+    let figure = Figure::parse(&svg);
+    figure.assert_layout();
+    let panel = &figure.panels[0];
+    let histories = json["histories"].as_array().unwrap();
+    assert_eq!(panel.curves.len(), histories.len());
+    for (h, curve) in histories.iter().zip(&panel.curves) {
+        let data: Vec<(f64, f64)> = h["time"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(f)
+            .zip(h["tip_transverse"].as_array().unwrap().iter().map(f))
+            .collect();
+        assert_points(panel, &curve.runs[0], &data, h["model"].as_str().unwrap());
+    }
+}
+
+/// A uniform blade-like table whose edge stiffness is 1.2 times its flap stiffness: the
+/// chordwise fundamental starts above the flapwise one and, softened by the rotation, falls
+/// below it near 15 rev/min.
+pub fn table_sections() -> Value {
+    (0..5)
+        .map(|i| {
+            json!({"station": i as f64 / 4.0, "mass_per_length": 10.0,
+                   "flap_stiffness": 1.0e5, "edge_stiffness": 1.2e5})
+        })
+        .collect()
+}
