@@ -157,7 +157,8 @@ paths:
         is weak). Every table's modes are tracked across the speeds by the modal assurance
         criterion (docs/model.md §11): `tracks` says per speed which mode a curve passes
         through and the MAC with its mode at the previous speed; a MAC below
-        `tracking.weak_link_mac` is flagged weak and the picture does not join the two points.
+        `tracking.weak_link_mac` is not trusted: the track ends and a new one starts there,
+        its first point flagged weak, and the picture does not join the two.
         The picture: a colour per mode, a dash pattern per method (solid, dashed, dotted,
         dash-dot in request order), per-revolution lines grey and labelled n× at their ends,
         crossings circled, the legend below the axes; 480 px wide, sized for a 3.5 in column.
@@ -912,7 +913,7 @@ components:
               items:
                 type: object
                 additionalProperties: false
-                required: [table, method, label, points]
+                required: [table, method, label, start, points]
                 properties:
                   table:
                     type: integer
@@ -921,10 +922,14 @@ components:
                     type: string
                   label:
                     type: string
-                    description: The mode at the first speed (flap 1, lag 2, axial 1).
+                    description: The mode at the track's first speed (flap 1, lag 2, axial 1).
+                  start:
+                    type: integer
+                    minimum: 0
+                    description: The row of the track's first point.
                   points:
                     type: array
-                    description: One per row of the table.
+                    description: One per row from start, until the track ends (at the last row, or before a weak link, where a new track starts with that point, weak true).
                     items:
                       type: object
                       additionalProperties: false

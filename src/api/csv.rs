@@ -237,7 +237,7 @@ pub fn tracks(response: &CampbellResponse) -> String {
     sheet.record(header);
     for track in &response.tracks {
         let table = &response.frequencies.tables[track.table];
-        for (row, point) in table.rows.iter().zip(&track.points) {
+        for (row, point) in table.rows[track.start..].iter().zip(&track.points) {
             let m = point.mode - 1;
             let mut line = vec![
                 track.table.to_string(),

@@ -370,6 +370,15 @@ const LEGEND_LEFT: f64 = MARGIN_LEFT - 40.0;
 const LEGEND_RIGHT: f64 = WIDTH - 8.0;
 
 impl Entry {
+    /// Methods, modes, then the symbols: each group starts a row of the legend.
+    fn group(&self) -> usize {
+        match self {
+            Entry::Stroke(..) => 0,
+            Entry::Colour(..) => 1,
+            Entry::Marker(..) | Entry::Guide(..) => 2,
+        }
+    }
+
     fn text(&self) -> &str {
         match self {
             Entry::Stroke(t, _) | Entry::Colour(t, _) | Entry::Marker(t) | Entry::Guide(t) => t,
@@ -405,8 +414,9 @@ fn legend_layout(entries: &[Entry], top: f64) -> (Vec<(f64, f64)>, f64) {
     let (left, right) = (LEGEND_LEFT, LEGEND_RIGHT);
     let mut at = Vec::with_capacity(entries.len());
     let (mut x, mut y) = (left + 8.0, top + 8.0);
-    for w in widths {
-        if x + w > right - 8.0 && x > left + 8.0 {
+    for (i, w) in widths.into_iter().enumerate() {
+        let new_group = i > 0 && entries[i].group() != entries[i - 1].group();
+        if (new_group || x + w > right - 8.0) && x > left + 8.0 {
             x = left + 8.0;
             y += LEGEND_ROW;
         }

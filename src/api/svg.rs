@@ -59,13 +59,23 @@ fn colour_of(order: &[String], label: &str) -> usize {
     order.iter().position(|l| l == label).unwrap_or(0)
 }
 
+/// `x` to four significant digits, for a title.
+fn significant(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return short(x);
+    }
+    let decimals = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
 /// `x` as the shortest decimal that reads back to it.
 fn short(x: f64) -> String {
     format!("{x}")
 }
 
 /// The Campbell diagram: each tracked mode ([`crate::study::tracking`]) against speed, a
-/// colour per mode and a dash pattern per method; a weak link breaks its curve; per-revolution
+/// colour per mode and a dash pattern per method (a weak link starts another track, drawn
+/// apart); per-revolution
 /// lines grey and labelled at their ends; crossings circled.
 pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result<String, ApiError> {
     let study = &campbell.study;
@@ -79,10 +89,9 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
     for track in &response.tracks {
         let table = &tables[track.table];
         let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-        for (row, point) in table.rows.iter().zip(&track.points) {
+        for (row, point) in table.rows[track.start..].iter().zip(&track.points) {
             let value = row.frequencies.get(point.mode - 1).copied().flatten();
-            let broken = point.weak || value.is_none();
-            if broken && runs.last().is_some_and(|r| !r.is_empty()) {
+            if value.is_none() && runs.last().is_some_and(|r| !r.is_empty()) {
                 runs.push(Vec::new());
             }
             if let (Some(f), Some(run)) = (value, runs.last_mut()) {
@@ -176,18 +185,26 @@ pub fn sweep(sweep: &SweepStudy, response: &SweepResponse) -> Result<String, Api
     };
     let tables = &first.frequencies.tables;
     let modes = tables.iter().map(|t| t.num_frequencies).max().unwrap_or(0);
-    let labels: Vec<String> = (1..=modes).map(|m| format!("mode {m}")).collect();
+    let family = if first.frequencies.parameters.bending == "flapwise" {
+        "flap"
+    } else {
+        "lag"
+    };
+    let labels: Vec<String> = (1..=modes).map(|m| format!("{family} {m}")).collect();
     let speeds = tables.first().map_or(0, |t| t.rows.len());
     let panels = (0..speeds)
         .map(|s| {
-            let row = &tables[0].rows[s];
-            let title = match row.angular_speed {
-                Some(omega) => format!(
-                    "Ω = {} rad/s (γ = {})",
-                    short(omega),
-                    short(row.speed_ratio)
-                ),
-                None => format!("γ = {}", short(row.speed_ratio)),
+            // A speed given as γ is one γ at every N; one given in rad/s or rpm, one Ω.
+            fn row(p: &crate::api::views::SweepPoint, s: usize) -> &crate::api::response::Row {
+                &p.frequencies.tables[0].rows[s]
+            }
+            let same_gamma = response
+                .sweep
+                .iter()
+                .all(|p| row(p, s).speed_ratio == row(first, s).speed_ratio);
+            let title = match (same_gamma, row(first, s).angular_speed) {
+                (false, Some(omega)) => format!("Ω = {} rad/s", significant(omega)),
+                _ => format!("γ = {}", short(row(first, s).speed_ratio)),
             };
             let mut curves = Vec::new();
             for (i, table) in tables.iter().enumerate() {

@@ -52,9 +52,12 @@ pub struct TrackOut {
     pub table: usize,
     /// Its method.
     pub method: &'static str,
-    /// The mode's label at the first speed (`"flap 1"`, `"lag 2"`, `"axial 1"`).
+    /// The mode's label at its first speed (`"flap 1"`, `"lag 2"`, `"axial 1"`).
     pub label: String,
-    /// One point per row of the table.
+    /// The index of the row of its first point.
+    pub start: usize,
+    /// One point per row from `start`, until the track ends (at the last row, or before a
+    /// weak link, where another track starts).
     pub points: Vec<TrackPoint>,
 }
 
@@ -65,7 +68,8 @@ pub struct TrackPoint {
     pub mode: usize,
     /// The MAC with the track's mode at the previous speed; `null` at the first.
     pub mac: Option<f64>,
-    /// `mac` below `tracking.weak_link_mac`: the link is not trusted (and not drawn).
+    /// `mac` below `tracking.weak_link_mac`: the link is not trusted: the point starts a new
+    /// track (not joined to the previous speed in the picture).
     pub weak: bool,
 }
 
@@ -124,6 +128,7 @@ impl CampbellResponse {
                     table: i,
                     method: table.discretization.method(),
                     label: t.label,
+                    start: t.start,
                     points: t
                         .links
                         .iter()

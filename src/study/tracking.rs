@@ -12,10 +12,11 @@
 //! construction: their MAC is zero.
 //!
 //! Neighbouring speeds are linked greedily: the pair of largest MAC first, then the largest
-//! among the rest. A link whose MAC is below [`WEAK_LINK_MAC`] is kept but flagged weak: the
-//! shapes changed too much between the two speeds to say which mode is which (a veering
-//! sampled too coarsely, or a mode entering the solved window from above), and the figures
-//! do not join the two points.
+//! among the rest. A link whose MAC is below [`WEAK_LINK_MAC`] is not trusted: the shapes
+//! changed too much between the two speeds to say which mode is which (a veering sampled too
+//! coarsely, or a mode entering the solved window from above as another leaves it). The
+//! track ends there, and a new one starts at that speed under the mode's own label, its first
+//! point flagged weak with the MAC that failed; the figures do not join the two.
 
 use crate::problem::Bending;
 use crate::profile::Profile;
@@ -185,24 +186,34 @@ pub struct Link {
 /// One mode followed across the speeds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track {
-    /// The mode's label at the first speed ([`mode_labels`]).
+    /// The mode's label at its first speed ([`mode_labels`]).
     pub label: String,
-    /// One link per speed, in speed order.
+    /// The index of its first speed.
+    pub start: usize,
+    /// One link per speed from `start`, in speed order, until the track ends (at the last
+    /// speed, or before a weak link).
     pub links: Vec<Link>,
 }
 
 /// Follows every mode of the first speed across the rest: at each step the greedy
-/// largest-MAC assignment between the previous speed's modes and the next one's.
-pub fn track(rows: &[Vec<ModeVector>], labels: &[String]) -> Vec<Track> {
+/// largest-MAC assignment between the previous speed's modes and the next one's; a weak link
+/// ends a track and starts a new one (module docs). `labels` are each row's
+/// [`mode_labels`].
+pub fn track(rows: &[Vec<ModeVector>], labels: &[Vec<String>]) -> Vec<Track> {
     let Some(first) = rows.first() else {
         return Vec::new();
     };
+    let label = |row: usize, m: usize| {
+        labels
+            .get(row)
+            .and_then(|l| l.get(m))
+            .cloned()
+            .unwrap_or_else(|| format!("mode {}", m + 1))
+    };
     let mut tracks: Vec<Track> = (0..first.len())
         .map(|m| Track {
-            label: labels
-                .get(m)
-                .cloned()
-                .unwrap_or_else(|| format!("mode {}", m + 1)),
+            label: label(0, m),
+            start: 0,
             links: vec![Link {
                 mode: m,
                 mac: None,
@@ -210,41 +221,56 @@ pub fn track(rows: &[Vec<ModeVector>], labels: &[String]) -> Vec<Track> {
             }],
         })
         .collect();
-    for pair in rows.windows(2) {
+    // The tracks still running, by index into `tracks`.
+    let mut active: Vec<usize> = (0..tracks.len()).collect();
+    for (step, pair) in rows.windows(2).enumerate() {
         let (before, after) = (&pair[0], &pair[1]);
-        let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
-        for (t, track) in tracks.iter().enumerate() {
-            let from = track.links.last().map_or(t, |l| l.mode);
+        // (MAC, track slot, mode at the next speed, mode at this one).
+        let mut candidates: Vec<(f64, usize, usize, usize)> = Vec::new();
+        for (t, &index) in active.iter().enumerate() {
+            let from = tracks[index].links.last().map_or(t, |l| l.mode);
             let Some(a) = before.get(from) else { continue };
             for (j, b) in after.iter().enumerate() {
-                candidates.push((mac(a, b), t, j));
+                candidates.push((mac(a, b), t, j, from));
             }
         }
         // Largest MAC first; ties to the nearer index, then the lower track (deterministic).
         candidates.sort_by(|x, y| {
             y.0.total_cmp(&x.0)
-                .then_with(|| x.1.abs_diff(x.2).cmp(&y.1.abs_diff(y.2)))
+                .then_with(|| x.3.abs_diff(x.2).cmp(&y.3.abs_diff(y.2)))
                 .then_with(|| x.1.cmp(&y.1))
         });
-        let mut taken_track = vec![false; tracks.len()];
+        let mut taken_track = vec![false; active.len()];
         let mut taken_mode = vec![false; after.len()];
-        let mut chosen: Vec<Option<(usize, f64)>> = vec![None; tracks.len()];
-        for (value, t, j) in candidates {
+        let mut chosen: Vec<Option<(usize, f64)>> = vec![None; active.len()];
+        for (value, t, j, _) in candidates {
             if !taken_track[t] && !taken_mode[j] {
                 taken_track[t] = true;
                 taken_mode[j] = true;
                 chosen[t] = Some((j, value));
             }
         }
-        for (track, choice) in tracks.iter_mut().zip(chosen) {
+        let row = step + 1;
+        for (slot, choice) in active.iter_mut().zip(chosen) {
             // Every track has a partner while the rows have equal lengths (they do: one
-            // table's rows all hold its `num_frequencies`).
-            let (mode, value) = choice.unwrap_or((track.links.len(), 0.0));
-            track.links.push(Link {
+            // table's rows all hold its `num_frequencies`); a row with fewer modes ends the
+            // tracks left over, which start again as weak links to nothing.
+            let (mode, value) = choice.unwrap_or((0, 0.0));
+            let link = Link {
                 mode,
                 mac: Some(value),
                 weak: value < WEAK_LINK_MAC,
-            });
+            };
+            if link.weak {
+                tracks.push(Track {
+                    label: label(row, mode),
+                    start: row,
+                    links: vec![link],
+                });
+                *slot = tracks.len() - 1;
+            } else {
+                tracks[*slot].links.push(link);
+            }
         }
     }
     tracks
@@ -287,7 +313,12 @@ pub fn track_table(
             })
             .collect()
     };
-    Some(track(&vectors, &mode_labels(first, bending)))
+    let labels: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .map(|r| mode_labels(r, bending))
+        .collect();
+    Some(track(&vectors, &labels))
 }
 
 #[cfg(test)]
@@ -332,15 +363,17 @@ mod tests {
         };
         // Speed 0: modes e0, e1; speed 1: swapped; speed 2: e1 and a new e2.
         let rows = vec![vec![e(0), e(1)], vec![e(1), e(0)], vec![e(1), e(2)]];
-        let labels = ["lag 1".to_string(), "lag 2".to_string()];
+        let row = |a: &str, b: &str| vec![a.to_string(), b.to_string()];
+        let labels = [row("lag 1", "lag 2"), row("lag 2", "lag 1"), row("lag 2", "axial 1")];
         let tracks = track(&rows, &labels);
-        let modes: Vec<Vec<usize>> = tracks
+        let modes: Vec<(usize, Vec<usize>)> = tracks
             .iter()
-            .map(|t| t.links.iter().map(|l| l.mode).collect())
+            .map(|t| (t.start, t.links.iter().map(|l| l.mode).collect()))
             .collect();
-        assert_eq!(modes, [vec![0, 1, 1], vec![1, 0, 0]]);
+        // lag 1 (e0) ends where e0 leaves; e2 starts its own track, linked weakly.
+        assert_eq!(modes, [(0, vec![0, 1]), (0, vec![1, 0, 0]), (2, vec![1])]);
         assert_eq!(tracks[0].links[1].mac, Some(1.0));
-        assert!(!tracks[1].links[2].weak && tracks[0].links[2].weak);
-        assert_eq!(tracks[0].links[2].mac, Some(0.0));
+        assert!(!tracks[1].links[2].weak && tracks[2].links[0].weak);
+        assert_eq!((tracks[2].label.as_str(), tracks[2].links[0].mac), ("axial 1", Some(0.0)));
     }
 }

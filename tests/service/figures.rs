@@ -343,7 +343,8 @@ async fn campbell_curves_follow_the_tracks_and_crossings_are_circled_in_every_un
             for track in tracks {
                 let table = &tables[track["table"].as_u64().unwrap() as usize];
                 let rows = table["rows"].as_array().unwrap();
-                let data: Vec<(f64, f64)> = rows
+                let start = track["start"].as_u64().unwrap() as usize;
+                let data: Vec<(f64, f64)> = rows[start..]
                     .iter()
                     .zip(track["points"].as_array().unwrap())
                     .filter_map(|(row, p)| {
@@ -473,7 +474,7 @@ async fn sweep_and_transient_figures_draw_their_data() {
                         })
                         .collect();
                     let method = table["method"].as_str().unwrap().to_uppercase();
-                    let curve = panel.curve(&format!("mode {}", mode + 1), &method);
+                    let curve = panel.curve(&format!("lag {}", mode + 1), &method);
                     assert_points(panel, &curve.runs[0], &data, &method);
                 }
             }

@@ -153,35 +153,37 @@ async fn an_axial_mode_is_followed_through_its_crossing_with_a_bending_mode() {
         assert!(fraction(i, *m) < 1e-9, "lag 2 stays a bending mode");
     }
     // Asked for four modes, the window loses lag 3 when axial 2 comes down into it: that
-    // link joins unrelated modes (MAC 0) and is flagged weak rather than guessed.
+    // link would join unrelated modes (MAC 0), so lag 3's track ends and axial 2's starts
+    // there, its first point flagged weak, rather than one curve guessed through both.
     let (_, campbell) = s
-        .post("/v1/campbell", &body(homogeneous, 20.0, 21, 4))
+        .post("/v1/campbell", &body(homogeneous.clone(), 20.0, 21, 4))
         .await;
-    let lag3 = points(track(&campbell, 0, "lag 3"));
-    let weak: Vec<usize> = (0..lag3.len()).filter(|&i| lag3[i].2).collect();
-    assert_eq!(weak.len(), 1, "{lag3:?}");
-    assert!(lag3[weak[0]].1.unwrap() < 1e-6);
-    let row = &rows_of(&campbell)[weak[0]];
-    assert!(labels(row).contains(&"axial 2"));
+    let lag3 = track(&campbell, 0, "lag 3");
+    assert!(points(lag3).iter().all(|p| !p.2));
+    let ended = lag3["points"].as_array().unwrap().len();
+    assert!(ended < 21, "lag 3 leaves the window");
+    let entering = track(&campbell, 0, "axial 2");
+    assert_eq!(entering["start"], ended);
+    let first = points(entering)[0];
+    assert!(first.2 && first.1.unwrap() < 1e-6, "{first:?}");
+    let row = &rows_of(&campbell)[ended];
+    assert_eq!(labels(row)[first.0], "axial 2");
     let (_, _, svg) = s
-        .post_accept(
-            "/v1/campbell",
-            "image/svg+xml",
-            &body(
-                json!({"ceramic": aluminium, "metal": aluminium}),
-                20.0,
-                21,
-                4,
-            ),
-        )
+        .post_accept("/v1/campbell", "image/svg+xml", &body(homogeneous, 20.0, 21, 4))
         .await;
     let figure = Figure::parse(&svg);
-    let curve = figure.panels[0]
-        .curves
-        .iter()
-        .find(|c| c.label == "lag 3")
-        .unwrap();
-    assert_eq!(curve.runs.len(), 2, "the weak link is not drawn");
+    let curve = |label: &str| {
+        figure.panels[0]
+            .curves
+            .iter()
+            .find(|c| c.label == label)
+            .unwrap()
+            .runs
+            .clone()
+    };
+    assert_eq!(curve("lag 3"), vec![curve("lag 3")[0].clone()]);
+    assert_eq!(curve("lag 3")[0].len(), ended);
+    assert_eq!(curve("axial 2")[0].len(), 21 - ended, "drawn apart from lag 3");
     // A graded beam couples them (K_2 ≠ 0): the crossing becomes a veering. With steps that
     // resolve it the MAC follows the continuous branch, whose energy moves from bending to
     // axial, and says so in its labels; no link is weak.
