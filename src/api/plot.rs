@@ -709,6 +709,13 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_page_draws_with_the_figures_palette() {
+        let palette: Vec<String> = (0..10).map(|i| format!("\"{}\"", colour(i))).collect();
+        let line = format!("const COLORS = [{}];", palette.join(", "));
+        assert!(crate::api::PAGE_HTML.contains(&line), "{line}");
+    }
+
+    #[test]
     fn ticks_are_round_numbers_covering_the_range() {
         let t = ticks(0.0, 20.0, 5.0);
         let values: Vec<&str> = t.iter().map(|(_, s)| s.as_str()).collect();

@@ -313,11 +313,7 @@ pub fn track_table(
             })
             .collect()
     };
-    let labels: Vec<Vec<String>> = table
-        .rows
-        .iter()
-        .map(|r| mode_labels(r, bending))
-        .collect();
+    let labels: Vec<Vec<String>> = table.rows.iter().map(|r| mode_labels(r, bending)).collect();
     Some(track(&vectors, &labels))
 }
 
@@ -364,7 +360,11 @@ mod tests {
         // Speed 0: modes e0, e1; speed 1: swapped; speed 2: e1 and a new e2.
         let rows = vec![vec![e(0), e(1)], vec![e(1), e(0)], vec![e(1), e(2)]];
         let row = |a: &str, b: &str| vec![a.to_string(), b.to_string()];
-        let labels = [row("lag 1", "lag 2"), row("lag 2", "lag 1"), row("lag 2", "axial 1")];
+        let labels = [
+            row("lag 1", "lag 2"),
+            row("lag 2", "lag 1"),
+            row("lag 2", "axial 1"),
+        ];
         let tracks = track(&rows, &labels);
         let modes: Vec<(usize, Vec<usize>)> = tracks
             .iter()
@@ -374,6 +374,9 @@ mod tests {
         assert_eq!(modes, [(0, vec![0, 1]), (0, vec![1, 0, 0]), (2, vec![1])]);
         assert_eq!(tracks[0].links[1].mac, Some(1.0));
         assert!(!tracks[1].links[2].weak && tracks[2].links[0].weak);
-        assert_eq!((tracks[2].label.as_str(), tracks[2].links[0].mac), ("axial 1", Some(0.0)));
+        assert_eq!(
+            (tracks[2].label.as_str(), tracks[2].links[0].mac),
+            ("axial 1", Some(0.0))
+        );
     }
 }

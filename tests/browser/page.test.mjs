@@ -80,6 +80,24 @@ try {
   const speedError = await page.$eval("#speeds", (input) => input.parentElement.querySelector(".error")?.textContent ?? "");
   assert.ok(speedError.length > 0, "the speed list's error is next to it");
   console.log(`bad speed: "${speedError}" next to the speeds`);
+
+  // 5. A section table in both planes: the Campbell curves are the API's tracked modes.
+  await page.fill("#speeds", "0, 6, 12, 18");
+  await page.selectOption("#shape", "table");
+  await page.selectOption("#bending", "both");
+  await page.click("#solve");
+  await page.waitForFunction(() => document.getElementById("status").textContent === "solved");
+  const labels = await page.$$eval("#frequency-table td small", (ls) => ls.map((l) => l.textContent));
+  assert.ok(labels.includes("flap 1") && labels.includes("lag 1"), `both planes labelled: ${labels.slice(0, 4)}`);
+  const body = await page.evaluate(() => request().body);
+  const campbell = await (await fetch(`${base}/v1/campbell`, {
+    method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify(body),
+  })).json();
+  const tracked = await page.$$eval("#campbell polyline", (ls) => ls.map((l) => l.dataset.series));
+  assert.deepEqual(tracked, campbell.tracks.map((t) => `${campbell.tables[t.table].method} ${t.label}`),
+    "one Campbell curve per tracked mode");
+  await page.screenshot({ path: `${out}/page-both.png`, fullPage: true });
+  console.log(`both planes: ${tracked.length} tracked curves, labels ${[...new Set(labels)].join(", ")}`);
   assert.deepEqual(problems, [], "no page errors, no external requests");
 } finally {
   await browser.close();

@@ -169,7 +169,11 @@ async fn an_axial_mode_is_followed_through_its_crossing_with_a_bending_mode() {
     let row = &rows_of(&campbell)[ended];
     assert_eq!(labels(row)[first.0], "axial 2");
     let (_, _, svg) = s
-        .post_accept("/v1/campbell", "image/svg+xml", &body(homogeneous, 20.0, 21, 4))
+        .post_accept(
+            "/v1/campbell",
+            "image/svg+xml",
+            &body(homogeneous, 20.0, 21, 4),
+        )
         .await;
     let figure = Figure::parse(&svg);
     let curve = |label: &str| {
@@ -183,7 +187,11 @@ async fn an_axial_mode_is_followed_through_its_crossing_with_a_bending_mode() {
     };
     assert_eq!(curve("lag 3"), vec![curve("lag 3")[0].clone()]);
     assert_eq!(curve("lag 3")[0].len(), ended);
-    assert_eq!(curve("axial 2")[0].len(), 21 - ended, "drawn apart from lag 3");
+    assert_eq!(
+        curve("axial 2")[0].len(),
+        21 - ended,
+        "drawn apart from lag 3"
+    );
     // A graded beam couples them (K_2 ≠ 0): the crossing becomes a veering. With steps that
     // resolve it the MAC follows the continuous branch, whose energy moves from bending to
     // axial, and says so in its labels; no link is weak.
