@@ -7,6 +7,9 @@
 //!   one size side by side), the coupled models of §9 in the dimensionless `λ̄ = ω² T²`, the
 //!   reference and each frequency's deviation from it.
 //! - [`campbell`]: where modes meet per-revolution excitation lines.
+//! - [`tracking`]: modes followed across speeds by the MAC (`docs/model.md` §11); a study of
+//!   both planes solves each ([`Study::families`]) and lists their modes together
+//!   ([`merge_families`]).
 //! - [`unit_tip`]: mode shapes scaled to a unit tip deflection.
 
 pub mod campbell;
