@@ -400,8 +400,8 @@ impl CoupledSystem {
 
     /// [`CoupledSystem::modes`] with each mode's vector for tracking
     /// ([`crate::study::tracking`]): in the coordinates `y = Lᵀ q` (`M = L Lᵀ`, so that
-    /// `yᵀy = qᵀ M q`); a gyroscopic mode by the two real vectors spanning its complex shape
-    /// (the kinetic part `Lᵀ q̇` of its pair of singular vectors).
+    /// `yᵀy = qᵀ M q`); a gyroscopic mode by its complex shape, the kinetic rows `Lᵀ q̇` of
+    /// its eigenvector for `+iω` (`docs/model.md` §11).
     pub fn modes_and_vectors(
         &self,
         omega: f64,
@@ -441,7 +441,7 @@ impl CoupledSystem {
                                     eigenvalue: values[m],
                                     axial_fraction: axial.clamp(0.0, 1.0),
                                 },
-                                ModeVector::new(0, vec![u.col(m).iter().copied().collect()]),
+                                ModeVector::real(0, u.col(m).iter().copied().collect()),
                             )
                         })
                         .unzip())
@@ -470,13 +470,24 @@ impl CoupledSystem {
                                 }
                             }
                         }
-                        let kinetic = |col: usize| (n..2 * n).map(|row| v[(row, col)]).collect();
+                        // (v_a, v_b) is an orthonormal basis of the mode's invariant plane of the
+                        // skew S, so its eigenvector for +iω is v_a + i σ v_b with σ = ±1 set by
+                        // S v_a = −σ ω v_b; its kinetic rows are Lᵀ q̇ = iω Lᵀ ψ.
+                        let turn: f64 = (0..2 * n)
+                            .map(|i| {
+                                v[(i, b)] * (0..2 * n).map(|j| s[(i, j)] * v[(j, a)]).sum::<f64>()
+                            })
+                            .sum();
+                        let sense = if turn > 0.0 { -1.0 } else { 1.0 };
+                        let kinetic = |col: usize, sign: f64| -> Vec<f64> {
+                            (n..2 * n).map(|row| sign * v[(row, col)]).collect()
+                        };
                         (
                             CoupledMode {
                                 eigenvalue: omega_p * omega_p,
                                 axial_fraction: if total > 0.0 { axial / total } else { 0.0 },
                             },
-                            ModeVector::new(0, vec![kinetic(a), kinetic(b)]),
+                            ModeVector::complex(0, kinetic(a, 1.0), kinetic(b, sense)),
                         )
                     })
                     .unzip();
@@ -542,7 +553,7 @@ impl CoupledSystem {
                             0.0
                         },
                     },
-                    ModeVector::new(0, vec![y]),
+                    ModeVector::real(0, y),
                 )
             })
             .unzip::<_, _, Vec<_>, Vec<_>>();

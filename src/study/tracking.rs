@@ -2,14 +2,12 @@
 //! a Campbell curve follows one physical mode through crossings and veerings rather than the
 //! n-th lowest eigenvalue.
 //!
-//! Each mode is a [`ModeVector`]: orthonormal columns in coordinates where the plain inner
-//! product is the mass-weighted one (`∫ m w_a w_b dβ + μ w_a(1) w_b(1)` for a bending shape;
-//! `qᵀ M q` for a coupled mode, in the coordinates `Lᵀ q` of `M = L Lᵀ`). A real mode has one
-//! column; a gyroscopic mode, whose shape is complex, the two that span its real and imaginary
-//! parts. The MAC of two modes is the squared cosine of the smallest angle between their
-//! spans, `σ_max(AᵀB)²`, which for one column each is the classical
-//! `(aᵀb)² / ((aᵀa)(bᵀb))`. Modes of different planes (`block`: flap, lag) are orthogonal by
-//! construction: their MAC is zero.
+//! Each mode is a [`ModeVector`]: its shape in coordinates where the plain inner product is
+//! the mass-weighted one (`∫ m w_a w_b dβ + μ w_a(1) w_b(1)` for a bending shape; `qᵀ M q` for
+//! a coupled mode, in the coordinates `Lᵀ q` of `M = L Lᵀ`). A gyroscopic mode's shape is
+//! complex. The MAC of two modes is `|ψ_aᴴ ψ_b|² / ((ψ_aᴴ ψ_a)(ψ_bᴴ ψ_b))`, the classical
+//! `(aᵀb)² / ((aᵀa)(bᵀb))` for real ones, unchanged by a complex factor on either. Modes of
+//! different planes (`block`: flap, lag) are orthogonal by construction: their MAC is zero.
 //!
 //! Neighbouring speeds are linked greedily: the pair of largest MAC first, then the largest
 //! among the rest. A link whose MAC is below [`WEAK_LINK_MAC`] is not trusted: the shapes
@@ -29,13 +27,17 @@ pub const WEAK_LINK_MAC: f64 = 0.8;
 /// asks for no shapes of its own.
 pub const TRACKING_STATIONS: usize = 61;
 
-/// A mode for the MAC: orthonormal columns, and the plane (`block`) they live in.
+/// A mode for the MAC: its shape `ψ = re + i·im` (`im` empty for a real mode), in
+/// coordinates where the plain inner product is the mass-weighted one, and the plane
+/// (`block`) it lives in.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeVector {
     /// Modes of different blocks are orthogonal.
     pub block: usize,
-    /// Orthonormal columns (one for a real mode, two for a complex one).
-    pub columns: Vec<Vec<f64>>,
+    /// The real part of the shape.
+    pub re: Vec<f64>,
+    /// The imaginary part (empty: a real mode).
+    pub im: Vec<f64>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -43,64 +45,48 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl ModeVector {
-    /// The span of `columns`, orthonormalised (Gram–Schmidt, twice); a column that adds no
-    /// direction is dropped.
-    pub fn new(block: usize, columns: Vec<Vec<f64>>) -> Self {
-        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(columns.len());
-        for mut c in columns {
-            let scale = dot(&c, &c).sqrt();
-            for _ in 0..2 {
-                for b in &basis {
-                    let p = dot(&c, b);
-                    c.iter_mut().zip(b).for_each(|(x, y)| *x -= p * y);
-                }
-            }
-            let norm = dot(&c, &c).sqrt();
-            if norm > 1e-10 * scale && norm > 0.0 {
-                c.iter_mut().for_each(|x| *x /= norm);
-                basis.push(c);
-            }
-        }
+    /// A real mode.
+    pub fn real(block: usize, re: Vec<f64>) -> Self {
         Self {
             block,
-            columns: basis,
+            re,
+            im: Vec::new(),
         }
+    }
+
+    /// A complex mode `re + i·im`.
+    pub fn complex(block: usize, re: Vec<f64>, im: Vec<f64>) -> Self {
+        Self { block, re, im }
     }
 
     /// A bending shape sampled at stations, weighted by `weights` ([`shape_weights`]).
     pub fn from_shape(block: usize, shape: &[f64], weights: &[f64]) -> Self {
-        Self::new(
+        Self::real(
             block,
-            vec![
-                shape
-                    .iter()
-                    .zip(weights)
-                    .map(|(w, m)| w * m.sqrt())
-                    .collect(),
-            ],
+            shape
+                .iter()
+                .zip(weights)
+                .map(|(w, m)| w * m.sqrt())
+                .collect(),
         )
+    }
+
+    fn norm_squared(&self) -> f64 {
+        dot(&self.re, &self.re) + dot(&self.im, &self.im)
     }
 }
 
-/// The MAC of two modes (module docs): in `[0, 1]`, 1 for the same span.
+/// The MAC of two modes, `|ψ_aᴴ ψ_b|² / ((ψ_aᴴ ψ_a)(ψ_bᴴ ψ_b))`: in `[0, 1]`, 1 for the same
+/// shape up to a complex factor, 0 across planes.
 pub fn mac(a: &ModeVector, b: &ModeVector) -> f64 {
-    if a.block != b.block || a.columns.is_empty() || b.columns.is_empty() {
+    let (na, nb) = (a.norm_squared(), b.norm_squared());
+    if a.block != b.block || na == 0.0 || nb == 0.0 {
         return 0.0;
     }
-    // G = AᵀB is at most 2×2; σ_max² is the largest eigenvalue of G Gᵀ.
-    let g: Vec<Vec<f64>> = a
-        .columns
-        .iter()
-        .map(|x| b.columns.iter().map(|y| dot(x, y)).collect())
-        .collect();
-    let ggt = |i: usize, j: usize| dot(&g[i], &g[j]);
-    let value = if g.len() == 1 {
-        ggt(0, 0)
-    } else {
-        let (p, q, r) = (ggt(0, 0), ggt(0, 1), ggt(1, 1));
-        0.5 * (p + r) + (0.25 * (p - r) * (p - r) + q * q).sqrt()
-    };
-    value.clamp(0.0, 1.0)
+    // ψ_aᴴ ψ_b = (re_a·re_b + im_a·im_b) + i (re_a·im_b − im_a·re_b).
+    let real = dot(&a.re, &b.re) + dot(&a.im, &b.im);
+    let imaginary = dot(&a.re, &b.im) - dot(&a.im, &b.re);
+    ((real * real + imaginary * imaginary) / (na * nb)).clamp(0.0, 1.0)
 }
 
 /// Quadrature weights of the mass inner product at `stations` evenly spaced stations: the
@@ -323,31 +309,33 @@ mod tests {
 
     #[test]
     fn the_mac_is_the_classical_one_for_real_modes_and_zero_across_planes() {
-        let a = ModeVector::new(0, vec![vec![1.0, 2.0, 2.0]]);
-        let b = ModeVector::new(0, vec![vec![2.0, 0.0, 1.0]]);
+        let a = ModeVector::real(0, vec![1.0, 2.0, 2.0]);
+        let b = ModeVector::real(0, vec![2.0, 0.0, 1.0]);
         // (aᵀb)² / (|a|²|b|²) = 16 / (9 · 5).
         assert!((mac(&a, &b) - 16.0 / 45.0).abs() < 1e-15);
         assert!((mac(&a, &a) - 1.0).abs() < 1e-15);
-        let other_plane = ModeVector::new(1, vec![vec![1.0, 2.0, 2.0]]);
+        let other_plane = ModeVector::real(1, vec![1.0, 2.0, 2.0]);
         assert_eq!(mac(&a, &other_plane), 0.0);
     }
 
     #[test]
-    fn a_complex_mode_matches_its_span_whatever_its_phase() {
-        let (re, im) = (vec![1.0, 0.0, 1.0, 0.0], vec![0.0, 1.0, 0.0, -1.0]);
-        let a = ModeVector::new(0, vec![re.clone(), im.clone()]);
-        // The same mode times e^{iθ}: another basis of the same plane.
-        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
-        let rotated: Vec<Vec<f64>> = vec![
+    fn a_complex_mode_matches_itself_whatever_its_phase() {
+        let (re, im) = (vec![1.0, 0.5, 1.0, 0.0], vec![0.0, 1.0, 0.2, -1.0]);
+        let a = ModeVector::complex(0, re.clone(), im.clone());
+        // The same mode times 3 e^{0.3 i}.
+        let (c, s) = (3.0 * 0.3f64.cos(), 3.0 * 0.3f64.sin());
+        let b = ModeVector::complex(
+            0,
             re.iter().zip(&im).map(|(r, i)| c * r - s * i).collect(),
             re.iter().zip(&im).map(|(r, i)| s * r + c * i).collect(),
-        ];
-        let b = ModeVector::new(0, rotated);
+        );
         assert!((mac(&a, &b) - 1.0).abs() < 1e-14);
-        // A real vector inside the plane has MAC 1 with it; one orthogonal to it, 0.
-        assert!((mac(&a, &ModeVector::new(0, vec![re])) - 1.0).abs() < 1e-14);
-        let out = ModeVector::new(0, vec![vec![1.0, 0.0, -1.0, 0.0]]);
-        assert!(mac(&a, &out) < 1e-28);
+        // Its conjugate is another mode (the other sense of whirl), unless it is real.
+        let conjugate = ModeVector::complex(0, re.clone(), im.iter().map(|x| -x).collect());
+        assert!(mac(&a, &conjugate) < 0.9);
+        // A circular mode against one of its real parts: half.
+        let circular = ModeVector::complex(0, vec![1.0, 0.0], vec![0.0, 1.0]);
+        assert!((mac(&circular, &ModeVector::real(0, vec![1.0, 0.0])) - 0.5).abs() < 1e-15);
     }
 
     #[test]
@@ -355,7 +343,7 @@ mod tests {
         let e = |i: usize| {
             let mut v = vec![0.0; 3];
             v[i] = 1.0;
-            ModeVector::new(0, vec![v])
+            ModeVector::real(0, v)
         };
         // Speed 0: modes e0, e1; speed 1: swapped; speed 2: e1 and a new e2.
         let rows = vec![vec![e(0), e(1)], vec![e(1), e(0)], vec![e(1), e(2)]];

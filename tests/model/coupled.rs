@@ -380,3 +380,62 @@ fn a_tapered_graded_beam_keeps_the_neutral_axis_agreement() {
         assert!((coupled_first / uniform_first - 1.0).abs() > 0.05);
     }
 }
+
+/// The vectors the Campbell diagram tracks coupled modes by (`docs/model.md` §11): the
+/// axial–bending modes orthonormal in the mass inner product (MAC 1 with themselves, 0 with
+/// each other); the gyroscopic modes' complex shapes, at a vanishing speed, those of the same
+/// modes without the Coriolis term (MAC 1), and distinct modes far apart; at speed, each
+/// gyroscopic mode is closest to its own axial–bending counterpart.
+#[test]
+fn coupled_mode_vectors_are_mass_orthonormal_and_gyroscopic_ones_meet_them_at_rest() {
+    use spinmodes::study::tracking::mac;
+    let m = material(1.0);
+    for d in METHODS {
+        let system = CoupledSystem::assemble(&d, &PAPER_BEAM, &m).unwrap();
+        for omega in [0.0, 3.0] {
+            let (_, a) = system
+                .modes_and_vectors(omega, Coupling::AxialBending, 5)
+                .unwrap();
+            for (i, x) in a.iter().enumerate() {
+                for (j, y) in a.iter().enumerate() {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (mac(x, y) - want).abs() < 1e-10,
+                        "{d:?} Ω = {omega}: {i} {j}"
+                    );
+                }
+            }
+        }
+        let (_, rest) = system
+            .modes_and_vectors(1e-4, Coupling::AxialBending, 5)
+            .unwrap();
+        let (_, gyro) = system
+            .modes_and_vectors(1e-4, Coupling::Gyroscopic, 5)
+            .unwrap();
+        for (i, g) in gyro.iter().enumerate() {
+            for (j, r) in rest.iter().enumerate() {
+                let value = mac(g, r);
+                if i == j {
+                    assert!(value > 1.0 - 1e-8, "{d:?} mode {i}: {value}");
+                } else {
+                    assert!(value < 1e-6, "{d:?} modes {i}, {j}: {value}");
+                }
+            }
+        }
+        let (_, rest) = system
+            .modes_and_vectors(3.0, Coupling::AxialBending, 5)
+            .unwrap();
+        let (_, gyro) = system
+            .modes_and_vectors(3.0, Coupling::Gyroscopic, 5)
+            .unwrap();
+        for (i, g) in gyro.iter().enumerate() {
+            let own = mac(g, &rest[i]);
+            for (j, r) in rest.iter().enumerate() {
+                assert!(
+                    j == i || mac(g, r) < own,
+                    "{d:?} Ω = 3: mode {i} nearer {j}"
+                );
+            }
+        }
+    }
+}
