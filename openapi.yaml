@@ -566,7 +566,10 @@ components:
         a work estimate (see the top) above max_work or more than max_mode_shape_values mode-shape values;
         and a diagram whose work, the tables plus up to 60 single-speed solves per crossing (one
         crossing per order, method and mode), exceeds max_work (422 at /excitation_orders; the
-        search is held to that bound while it runs).
+        search is held to that bound while it runs); with mode_shapes true, fewer
+        mode_shape_stations than 4 × num_frequencies + 1 (the modes are tracked by their shapes
+        there; 422 at /mode_shape_stations); and more planes × speeds × methods × modes × (4 ×
+        num_frequencies + 1) tracking samples than max_mode_shape_values (422 at /num_frequencies).
       not:
         description: dimensionless excludes beam, material and physical speeds; at most one speed form.
         anyOf:

@@ -65,6 +65,17 @@ impl CampbellStudy {
 pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, ApiError> {
     let mut study = request.study(&RULES, limits, None)?;
     let shapes_in_answer = study.mode_shape_stations > 0;
+    let needed = 4 * study.num_frequencies + 1;
+    if shapes_in_answer && study.mode_shape_stations < needed {
+        return Err(ApiError::invalid(
+            "/mode_shape_stations",
+            format!(
+                "the diagram tracks the modes by their shapes at these stations: {} modes \
+                 need at least {needed} (4 per mode)",
+                study.num_frequencies
+            ),
+        ));
+    }
     if study.coupling == crate::coupled::Coupling::Bending && !shapes_in_answer {
         // Bending modes are tracked by their shapes (coupled ones by their vectors), sampled
         // at up to TRACKING_STATIONS stations within the mode-shape values' limit, and at no
@@ -74,7 +85,6 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
             * study.methods.len()
             * study.num_frequencies;
         let fits = limits.max_mode_shape_values / per_station.max(1);
-        let needed = 4 * study.num_frequencies + 1;
         if fits < needed {
             return Err(ApiError::too_much_work(
                 "/num_frequencies",
