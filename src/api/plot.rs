@@ -452,9 +452,10 @@ pub fn render_svg(chart: &Chart) -> String {
         out,
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"{height:.0}\" \
          viewBox=\"0 0 {WIDTH} {height:.0}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <title>{}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
          <text class=\"title\" x=\"{:.2}\" y=\"20\" text-anchor=\"middle\" font-size=\"{TITLE_FONT}\" \
          font-weight=\"bold\">{}</text>\n",
+        escape(&chart.title),
         WIDTH / 2.0,
         escape(&chart.title)
     );
