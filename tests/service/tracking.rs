@@ -275,3 +275,23 @@ async fn both_planes_answer_on_the_tables_and_are_refused_where_they_do_not_appl
         );
     }
 }
+
+/// The tracking constants have one home (`src/study/tracking.rs`); the answer serves it and the
+/// documents that quote it are held to it.
+#[tokio::test]
+async fn the_weak_link_threshold_and_tracking_stations_are_the_libraries() {
+    use spinmodes::study::tracking::{TRACKING_STATIONS, WEAK_LINK_MAC};
+    let s = Server::start().await;
+    let (_, campbell) = s.post("/v1/campbell", &json!({"num_frequencies": 2})).await;
+    assert_eq!(campbell["tracking"]["weak_link_mac"], WEAK_LINK_MAC);
+    assert_eq!(campbell["tracking"]["stations"], TRACKING_STATIONS);
+    let read = |path: &str| {
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
+            .unwrap()
+    };
+    assert!(read("README.md").contains(&format!("a link below MAC {WEAK_LINK_MAC} ")));
+    assert!(read("docs/model.md").contains(&format!("MAC is below {WEAK_LINK_MAC} ")));
+    assert!(
+        read("openapi.yaml").contains(&format!("sampled for the MAC ({TRACKING_STATIONS}, or"))
+    );
+}
