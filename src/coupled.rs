@@ -454,8 +454,9 @@ impl CoupledSystem {
                     .map_err(|e| ModelError::EigenSolverFailed(format!("{e:?}")))?;
                 let sigma: Vec<f64> = svd.S().column_vector().iter().map(|x| x * scale).collect();
                 let v = svd.V();
-                // Singular values non-increasing; pairs (2i, 2i+1) from the bottom.
-                let (mut modes, mut vectors): (Vec<CoupledMode>, Vec<ModeVector>) = (0..n)
+                // Singular values non-increasing; pairs (2i, 2i+1) from the bottom, the
+                // lowest k of them.
+                let (modes, vectors): (Vec<CoupledMode>, Vec<ModeVector>) = (0..k)
                     .map(|p| {
                         let (a, b) = (2 * n - 1 - 2 * p, 2 * n - 2 - 2 * p);
                         let omega_p = 0.5 * (sigma[a] + sigma[b]);
@@ -491,8 +492,6 @@ impl CoupledSystem {
                         )
                     })
                     .unzip();
-                modes.truncate(k);
-                vectors.truncate(k);
                 Ok((modes, vectors))
             }
         }

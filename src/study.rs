@@ -117,6 +117,11 @@ impl Study {
         methods + retries + reference
     }
 
+    /// How many planes are solved: 2 for `bending: "both"`, else 1.
+    pub fn planes(&self) -> usize {
+        1 + usize::from(self.lag.is_some())
+    }
+
     /// The families solved: the study itself, or for `bending: "both"` the flapwise and the
     /// chordwise studies, each of one plane.
     pub fn families(&self) -> Vec<Study> {
@@ -457,24 +462,24 @@ pub fn merge_families(solved: Vec<Solved>) -> Solved {
                 .into_iter()
                 .zip(l.rows)
                 .map(|(a, b)| {
+                    let speed = a.speed;
+                    let with_shapes = a.shapes.is_some();
                     let mut modes: Vec<(f64, Bending, Option<Vec<f64>>)> = Vec::new();
-                    for (row, family) in [(a.clone(), Bending::Flapwise), (b, Bending::Chordwise)] {
+                    for (row, family) in [(a, Bending::Flapwise), (b, Bending::Chordwise)] {
                         let mut shapes = row.shapes.map(Vec::into_iter);
                         for l in row.eigenvalues {
                             modes.push((l, family, shapes.as_mut().and_then(Iterator::next)));
                         }
                     }
                     modes.sort_by(|x, y| x.0.total_cmp(&y.0));
+                    let eigenvalues = modes.iter().map(|m| m.0).collect();
+                    let families = Some(modes.iter().map(|m| m.1).collect());
                     ModalRow {
-                        speed: a.speed,
-                        eigenvalues: modes.iter().map(|m| m.0).collect(),
-                        families: Some(modes.iter().map(|m| m.1).collect()),
-                        shapes: a.shapes.is_some().then(|| {
-                            modes
-                                .iter_mut()
-                                .map(|m| m.2.take().unwrap_or_default())
-                                .collect()
-                        }),
+                        speed,
+                        eigenvalues,
+                        families,
+                        shapes: with_shapes
+                            .then(|| modes.into_iter().map(|m| m.2.unwrap_or_default()).collect()),
                         axial_fractions: None,
                         deviations: None,
                         vectors: None,

@@ -149,6 +149,12 @@ pub enum BendingInput {
     Both,
 }
 
+impl BendingInput {
+    /// The names `bending` takes, as `/v1/methods` serves them (a contract test holds
+    /// `openapi.yaml`'s enums to them; the sweep takes the first two).
+    pub const NAMES: [&'static str; 3] = ["chordwise", "flapwise", "both"];
+}
+
 /// What one study endpoint takes beyond the common fields, and its defaults.
 #[derive(Debug, Clone, Copy)]
 pub struct Rules {
@@ -353,7 +359,7 @@ impl StudyRequest {
                 ),
             ));
         }
-        let shape_values = study.families().len()
+        let shape_values = study.planes()
             * study.speeds.len()
             * study.methods.len()
             * k

@@ -165,6 +165,37 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
     }))
 }
 
+/// The methods of a figure in order of first appearance; each one's dash pattern is its
+/// index.
+#[derive(Default)]
+struct Methods<'a>(Vec<(&'a str, &'a Value)>);
+
+impl<'a> Methods<'a> {
+    /// Notes a method (once).
+    fn add(&mut self, method: &'a str, discretization: &'a Value) {
+        if self.of(method, discretization).is_none() {
+            self.0.push((method, discretization));
+        }
+    }
+
+    /// Its index, if noted.
+    fn of(&self, method: &str, discretization: &Value) -> Option<usize> {
+        self.0
+            .iter()
+            .position(|(m, d)| *m == method && *d == discretization)
+    }
+
+    /// Its dash pattern.
+    fn stroke(&self, method: &str, discretization: &Value) -> Stroke {
+        Stroke::of(self.of(method, discretization).unwrap_or(0))
+    }
+
+    /// The legend's entries.
+    fn entries(&self) -> Vec<Entry> {
+        method_entries(self.0.iter().copied())
+    }
+}
+
 /// A dash-pattern entry per method, in order.
 fn method_entries<'a>(methods: impl Iterator<Item = (&'a str, &'a Value)>) -> Vec<Entry> {
     methods
@@ -254,15 +285,10 @@ pub fn sweep(sweep: &SweepStudy, response: &SweepResponse) -> Result<String, Api
 /// Mode shapes: deflection along the beam, a panel per speed, a colour per mode (its label)
 /// and a dash pattern per method.
 pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
-    let mut methods: Vec<(&str, &Value)> = Vec::new();
+    let mut methods = Methods::default();
     let mut speeds: Vec<f64> = Vec::new();
     for set in &response.shapes {
-        if !methods
-            .iter()
-            .any(|(m, d)| *m == set.method && **d == set.discretization)
-        {
-            methods.push((set.method, &set.discretization));
-        }
+        methods.add(set.method, &set.discretization);
         if !speeds.contains(&set.speed_ratio) {
             speeds.push(set.speed_ratio);
         }
@@ -281,16 +307,13 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
                 .iter()
                 .filter(|s| s.speed_ratio == speed)
                 .flat_map(|set| {
-                    let i = methods
-                        .iter()
-                        .position(|(m, d)| *m == set.method && **d == set.discretization)
-                        .unwrap_or(0);
+                    let stroke = methods.stroke(set.method, &set.discretization);
                     let colours = &colours;
                     set.modes.iter().map(move |m| Curve {
                         label: m.label.clone(),
                         method: method_label(set.method, &set.discretization),
                         colour: colour_of(colours, &m.label),
-                        stroke: Stroke::of(i),
+                        stroke,
                         runs: vec![
                             response
                                 .stations
@@ -309,7 +332,7 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
             }
         })
         .collect();
-    let mut legend = method_entries(methods.iter().copied());
+    let mut legend = methods.entries();
     legend.extend(
         colours
             .iter()
@@ -329,54 +352,44 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
 /// The transient: tip transverse deflection against time, a dash pattern per method and a
 /// colour per model.
 pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
-    let mut methods: Vec<(&str, &Value)> = Vec::new();
+    let model = |h: &crate::api::views::transient::HistoryOut| {
+        format!("{} model", h.model.replace('_', "-"))
+    };
+    let mut methods = Methods::default();
     let mut models: Vec<String> = Vec::new();
     for h in &response.histories {
-        if !methods
-            .iter()
-            .any(|(m, d)| *m == h.method && **d == h.discretization)
-        {
-            methods.push((h.method, &h.discretization));
-        }
-        let model = format!("{} model", h.model.replace('_', "-"));
-        if !models.contains(&model) {
-            models.push(model);
+        methods.add(h.method, &h.discretization);
+        if !models.contains(&model(h)) {
+            models.push(model(h));
         }
     }
     let curves = response
         .histories
         .iter()
-        .map(|h| {
-            let i = methods
-                .iter()
-                .position(|(m, d)| *m == h.method && **d == h.discretization)
-                .unwrap_or(0);
-            let model = format!("{} model", h.model.replace('_', "-"));
-            Curve {
-                colour: models.iter().position(|m| *m == model).unwrap_or(0),
-                label: model,
-                method: method_label(h.method, &h.discretization),
-                stroke: Stroke::of(i),
-                runs: vec![
-                    h.time
-                        .iter()
-                        .copied()
-                        .zip(h.tip_transverse.iter().copied())
-                        .collect(),
-                ],
-            }
+        .map(|h| Curve {
+            colour: models.iter().position(|m| *m == model(h)).unwrap_or(0),
+            label: model(h),
+            method: method_label(h.method, &h.discretization),
+            stroke: methods.stroke(h.method, &h.discretization),
+            runs: vec![
+                h.time
+                    .iter()
+                    .copied()
+                    .zip(h.tip_transverse.iter().copied())
+                    .collect(),
+            ],
         })
         .collect();
-    let mut legend = method_entries(methods.iter().copied());
-    for (i, model) in models.iter().enumerate() {
+    let mut legend = methods.entries();
+    for (i, name) in models.iter().enumerate() {
         let diverged = response
             .histories
             .iter()
-            .any(|h| h.diverged && format!("{} model", h.model.replace('_', "-")) == *model);
+            .any(|h| h.diverged && model(h) == *name);
         let text = if diverged {
-            format!("{model} (diverges)")
+            format!("{name} (diverges)")
         } else {
-            model.clone()
+            name.clone()
         };
         legend.push(Entry::Colour(text, i));
     }

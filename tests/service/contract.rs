@@ -222,6 +222,38 @@ async fn openapi_defaults_are_the_servers() {
             assert_eq!(prop["minimum"], p["minimum"], "{name}.{param}");
         }
     }
+    // The bending planes: the served list is each study schema's enum (the sweep, one plane at
+    // a time, all but "both"), and each served name is taken where the schema says it is.
+    let planes: Vec<&str> = methods["bending"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b.as_str().unwrap())
+        .collect();
+    for (path, schema) in &OPERATIONS[..4] {
+        let declared: Vec<&str> = schemas[schema]["properties"]["bending"]["enum"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| b.as_str().unwrap())
+            .collect();
+        let want: Vec<&str> = if *schema == "SweepRequest" {
+            planes.iter().copied().filter(|b| *b != "both").collect()
+        } else {
+            planes.clone()
+        };
+        assert_eq!(declared, want, "{schema}.bending");
+        for name in &planes {
+            let (status, body) = s
+                .post(path, &json!({"bending": name, "speed_ratios": [1]}))
+                .await;
+            assert_eq!(
+                status == 200,
+                declared.contains(name),
+                "{path} {name}: {body}"
+            );
+        }
+    }
     // A default sent explicitly answers as the field left out.
     let sent = defaults_body(&spec, &schemas["FrequencyRequest"]);
     let (_, with) = s.post("/v1/frequencies", &sent).await;

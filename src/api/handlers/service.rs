@@ -39,7 +39,7 @@ pub fn methods_document(limits: &Limits, cache_capacity_bytes: u64) -> Value {
                 "support_nodes": {"default": support_nodes, "minimum": MIN_SUPPORT_NODES, "maximum": limits.max_support_nodes},
                 "gauss_points": {"default": gauss_points, "minimum": MIN_GAUSS_POINTS, "maximum": limits.max_gauss_points}}}
         ],
-        "bending": ["chordwise", "flapwise"],
+        "bending": crate::api::requests::BendingInput::NAMES,
         "defaults": {
             "beam": {"length": b.length, "width": b.width, "thickness": b.thickness,
                      "hub_radius": b.hub_radius, "tip_mass": b.tip_mass,

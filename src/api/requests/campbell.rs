@@ -80,10 +80,8 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
         // Bending modes are tracked by their shapes (coupled ones by their vectors), sampled
         // at up to TRACKING_STATIONS stations within the mode-shape values' limit, and at no
         // fewer than 4 per mode (fewer cannot tell the highest modes apart).
-        let per_station = study.families().len()
-            * study.speeds.len()
-            * study.methods.len()
-            * study.num_frequencies;
+        let per_station =
+            study.planes() * study.speeds.len() * study.methods.len() * study.num_frequencies;
         let fits = limits.max_mode_shape_values / per_station.max(1);
         if fits < needed {
             return Err(ApiError::too_much_work(
