@@ -3,7 +3,9 @@
 #   bash bench/run.sh                 # 10 s per load point
 #   DURATION=30 bash bench/run.sh
 # Prints: the batched NumPy script's tables/s (the reference of every ratio) and the per-speed
-# SciPy one's beside it; spinmodes requests/s, p50, p99 at 32, 48 and 64 connections (each
+# SciPy one's beside it; the floor, spinmodes in-process on every core with no HTTP (the
+# eigen-solves alone, then with the request parsed and the answer written: examples/floor.rs);
+# spinmodes requests/s, p50, p99 at 32, 48 and 64 connections (each
 # request the default table with its own speed list); /v1/batch tables/s and time to the first
 # line (10,000 lines, each its own speed list); then the fine-mesh table, spinmodes (banded
 # path) beside SciPy (dense eigh and sparse eigsh shift-invert).
@@ -15,7 +17,7 @@ command -v wrk >/dev/null || { apt-get update -qq && apt-get install -y -qq wrk 
 VENV=target/bench-venv
 [ -x $VENV/bin/python ] || python3 -m venv $VENV
 $VENV/bin/python -c "import numpy, scipy" 2>/dev/null || $VENV/bin/pip install -q numpy scipy
-cargo build --release --locked --bin spinmodes --example fine_meshes >/dev/null 2>&1
+cargo build --release --locked --bin spinmodes --example fine_meshes --example floor >/dev/null 2>&1
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 $VENV/bin/python -c "import numpy, scipy; print('numpy', numpy.__version__, 'scipy', scipy.__version__)"
 
@@ -24,6 +26,10 @@ echo "scipy per-speed $per_speed"
 scipy=$($VENV/bin/python bench/scipy_baseline.py throughput "$DURATION" batched)
 echo "numpy batched $scipy"
 scipy_rate=$(echo "$scipy" | $VENV/bin/python -c "import json,sys; print(json.load(sys.stdin)['tables_per_second'])")
+./target/release/examples/floor "$DURATION" | while read -r line; do
+  rate=$(echo "$line" | $VENV/bin/python -c "import json,sys; print(json.load(sys.stdin)['tables_per_second'])")
+  echo "spinmodes floor (no HTTP) $line ratio_vs_batched_numpy=$($VENV/bin/python -c "print(round($rate / $scipy_rate, 1))")x"
+done
 
 ./target/release/spinmodes serve --addr 127.0.0.1:$PORT >/dev/null 2>&1 &
 pid=$!
@@ -31,6 +37,9 @@ trap 'kill $pid 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf http://127.0.0.1:$PORT/healthz >/dev/null && break; sleep 0.1; done
 # Warm the matrix cache (the only thing the varied speed lists let help).
 curl -sf -XPOST -H 'content-type: application/json' -d '{}' http://127.0.0.1:$PORT/v1/frequencies >/dev/null
+# HTTP alone: the health probe (no body to parse, a 2-line answer), 32 connections.
+healthz=$(wrk -t1 -c32 -d"${DURATION}s" --latency http://127.0.0.1:$PORT/healthz | awk '/Requests\/sec/ {print $2}')
+echo "spinmodes /healthz connections=32 requests_per_second=$healthz ratio_vs_batched_numpy=$($VENV/bin/python -c "print(round($healthz / $scipy_rate, 1))")x"
 for c in 32 48 64; do
   out=$(wrk -t1 -c$c -d"${DURATION}s" --latency -s bench/varied.lua http://127.0.0.1:$PORT/v1/frequencies)
   rps=$(echo "$out" | awk '/Requests\/sec/ {print $2}')
