@@ -37,7 +37,7 @@ trap 'kill $pid 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf http://127.0.0.1:$PORT/healthz >/dev/null && break; sleep 0.1; done
 # Warm the matrix cache (the only thing the varied speed lists let help).
 curl -sf -XPOST -H 'content-type: application/json' -d '{}' http://127.0.0.1:$PORT/v1/frequencies >/dev/null
-# HTTP alone: the health probe (no body to parse, a 2-line answer), 32 connections.
+# HTTP alone: the health probe (no body to parse, a 15-byte answer), 32 connections.
 healthz=$(wrk -t1 -c32 -d"${DURATION}s" --latency http://127.0.0.1:$PORT/healthz | awk '/Requests\/sec/ {print $2}')
 echo "spinmodes /healthz connections=32 requests_per_second=$healthz ratio_vs_batched_numpy=$($VENV/bin/python -c "print(round($healthz / $scipy_rate, 1))")x"
 for c in 32 48 64; do
