@@ -5,7 +5,10 @@ to /dev/null: a Python reader of the 120 MB of answers would take the cores it m
 time to the first answer line with a Python client that reads it and hangs up. Prints tables/s
 (median over runs) and the first line's p50 and p99.
 
-  python3 bench/batch.py PORT [LINES] [RUNS]
+  python3 bench/batch.py PORT [LINES] [RUNS] [csv]
+
+With `csv` the batch is asked for `Accept: text/csv` (one CSV, a record per line, method, speed
+and mode) and only its throughput is timed.
 """
 
 import http.client
@@ -27,15 +30,21 @@ def body(lines, seed):
     return ("\n".join(out) + "\n").encode()
 
 
-def throughput(port, path, lines, check):
+def throughput(port, path, lines, check, csv=False):
     target = path + ".out" if check else "/dev/null"
+    accept = "text/csv" if csv else "application/x-ndjson"
     out = subprocess.run(
         ["curl", "-sS", "-X", "POST", f"http://127.0.0.1:{port}/v1/batch", "-H",
-         "content-type: application/x-ndjson", "--data-binary", f"@{path}", "-o", target,
-         "-w", "%{http_code} %{time_total}"], check=True, capture_output=True, text=True).stdout
+         "content-type: application/x-ndjson", "-H", f"accept: {accept}", "--data-binary",
+         f"@{path}", "-o", target, "-w", "%{http_code} %{time_total}"],
+        check=True, capture_output=True, text=True).stdout
     status, seconds = out.split()
     assert status == "200", out
-    if check:  # every line answered, and answered 200 (the first run; the others time only)
+    if check and csv:  # every line's records, all 200: 14 modes x 7 speeds per default table
+        with open(target, "rb") as f:
+            records = f.read().splitlines()[1:]
+        assert len(records) == 98 * lines and all(r.split(b",")[1] == b"200" for r in records)
+    elif check:  # every line answered, and answered 200 (the first run; the others time only)
         with open(target, "rb") as f:
             answers = f.read()
         assert answers.count(b"\n") == lines and answers.count(b',"status":200,"body":') == lines
@@ -63,6 +72,7 @@ def main():
     port = int(sys.argv[1])
     lines = int(sys.argv[2]) if len(sys.argv) > 2 else 10000
     runs = int(sys.argv[3]) if len(sys.argv) > 3 else 10
+    csv = len(sys.argv) > 4 and sys.argv[4] == "csv"
     rates, firsts = [], []
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "batch.ndjson")
@@ -70,9 +80,15 @@ def main():
             data = body(lines, r)
             with open(path, "wb") as f:
                 f.write(data)
-            rates.append(throughput(port, path, lines, r == 0))
+            rates.append(throughput(port, path, lines, r == 0, csv))
+            if csv:
+                continue
             firsts.append(first_line(port, body(lines, runs + r)))
             time.sleep(0.2)  # the abandoned batch stops at its next charge
+    if csv:
+        print(json.dumps({"lines": lines, "runs": runs, "accept": "text/csv",
+                          "tables_per_second": statistics.median(rates)}))
+        return
     firsts.sort()
     p99 = firsts[min(len(firsts) - 1, int(round(0.99 * (len(firsts) - 1))))]
     print(json.dumps({"lines": lines, "runs": runs, "tables_per_second": statistics.median(rates),

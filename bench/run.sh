@@ -5,10 +5,10 @@
 # Prints: the batched NumPy script's tables/s (the reference of every ratio) and the per-speed
 # SciPy one's beside it; the floor, spinmodes in-process on every core with no HTTP (the
 # eigen-solves alone, then with the request parsed and the answer written: examples/floor.rs);
-# spinmodes requests/s, p50, p99 at 32, 48 and 64 connections (each
-# request the default table with its own speed list); /v1/batch tables/s and time to the first
-# line (10,000 lines, each its own speed list); then the fine-mesh table, spinmodes (banded
-# path) beside SciPy (dense eigh and sparse eigsh shift-invert).
+# /healthz alone; spinmodes requests/s, p50, p99 at 32, 48 and 64 connections (each request
+# the default table with its own speed list); /v1/batch tables/s and time to the first line
+# (10,000 lines, each its own speed list), then its tables/s as CSV; then the fine-mesh table,
+# spinmodes (banded path) beside SciPy (dense eigh and sparse eigsh shift-invert).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DURATION=${DURATION:-10}
@@ -52,6 +52,9 @@ done
 batch=$($VENV/bin/python bench/batch.py $PORT 10000 "${RUNS:-7}")
 batch_rate=$(echo "$batch" | $VENV/bin/python -c "import json,sys; print(json.load(sys.stdin)['tables_per_second'])")
 echo "spinmodes /v1/batch $batch ratio_vs_batched_numpy=$($VENV/bin/python -c "print(round($batch_rate / $scipy_rate, 1))")x"
+batch_csv=$($VENV/bin/python bench/batch.py $PORT 10000 "${RUNS:-7}" csv)
+csv_rate=$(echo "$batch_csv" | $VENV/bin/python -c "import json,sys; print(json.load(sys.stdin)['tables_per_second'])")
+echo "spinmodes /v1/batch (CSV) $batch_csv ratio_vs_batched_numpy=$($VENV/bin/python -c "print(round($csv_rate / $scipy_rate, 1))")x"
 kill $pid; trap - EXIT
 
 echo "fine meshes (chordwise γ = 10, ν = 1; error = worst relative frequency error of the lowest 5):"
