@@ -466,10 +466,19 @@ pub fn batch_records(
                 sheet.field(&scratch);
             };
             let line = line.to_string();
+            // A row's speed, in its three forms, is the same in each of its modes' records.
+            let mut speed: [Vec<u8>; 3] = Default::default();
             for table in &response.tables {
                 let disc = discretization_cell(table);
                 let dofs = table.dofs.to_string();
                 for row in &table.rows {
+                    let forms = [Some(row.speed_ratio), row.angular_speed, row.rpm];
+                    for (text, x) in speed.iter_mut().zip(forms) {
+                        text.clear();
+                        if let Some(x) = x {
+                            write_number(text, x);
+                        }
+                    }
                     for (m, frequency) in row.frequencies.iter().enumerate() {
                         let of = |v: &Option<Vec<Option<f64>>>| {
                             v.as_ref().and_then(|v| v.get(m).copied().flatten())
@@ -477,9 +486,9 @@ pub fn batch_records(
                         for text in [&line, "200", table.method, &disc, &dofs] {
                             sheet.field(text.as_bytes());
                         }
-                        number_field(&mut sheet, Some(row.speed_ratio));
-                        number_field(&mut sheet, row.angular_speed);
-                        number_field(&mut sheet, row.rpm);
+                        for text in &speed {
+                            sheet.field(text);
+                        }
                         sheet.field((m + 1).to_string().as_bytes());
                         number_field(&mut sheet, *frequency);
                         number_field(&mut sheet, of(&row.frequencies_rad_s));
