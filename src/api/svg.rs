@@ -133,12 +133,7 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
         })
         .collect();
     let mut legend = method_entries(tables.iter().map(|t| (t.method, &t.discretization)));
-    legend.extend(
-        colours
-            .iter()
-            .enumerate()
-            .map(|(i, l)| Entry::Colour(l.clone(), i)),
-    );
+    legend.extend(colour_entries(&colours));
     if !response.excitation.is_empty() {
         legend.push(Entry::Guide("n× per revolution".into()));
     }
@@ -194,6 +189,14 @@ impl<'a> Methods<'a> {
     fn entries(&self) -> Vec<Entry> {
         method_entries(self.0.iter().copied())
     }
+}
+
+/// One legend entry per mode label, in colour order (label `i` drawn in colour `i`).
+fn colour_entries(labels: &[String]) -> impl Iterator<Item = Entry> + '_ {
+    labels
+        .iter()
+        .enumerate()
+        .map(|(i, l)| Entry::Colour(l.clone(), i))
 }
 
 /// A dash-pattern entry per method, in order.
@@ -266,12 +269,7 @@ pub fn sweep(sweep: &SweepStudy, response: &SweepResponse) -> Result<String, Api
         })
         .collect();
     let mut legend = method_entries(tables.iter().map(|t| (t.method, &t.discretization)));
-    legend.extend(
-        labels
-            .iter()
-            .enumerate()
-            .map(|(i, l)| Entry::Colour(l.clone(), i)),
-    );
+    legend.extend(colour_entries(&labels));
     Ok(render_svg(&Chart {
         title: "Natural frequencies against the gradient index".to_string(),
         x_label: "gradient index N [-]".to_string(),
@@ -333,12 +331,7 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
         })
         .collect();
     let mut legend = methods.entries();
-    legend.extend(
-        colours
-            .iter()
-            .enumerate()
-            .map(|(i, l)| Entry::Colour(l.clone(), i)),
-    );
+    legend.extend(colour_entries(&colours));
     Ok(render_svg(&Chart {
         title: "Mode shapes".to_string(),
         x_label: "position along the beam β = x/L [-]".to_string(),
