@@ -3,8 +3,8 @@ FROM rust:1.95-slim-bookworm AS build
 WORKDIR /src
 COPY Cargo.toml Cargo.lock openapi.yaml ./
 COPY src ./src
-# Cargo.toml names the criterion bench, so its file must be there for the manifest to load.
-COPY benches ./benches
+# The model crate (a workspace member; its manifest names its bench, so the whole folder).
+COPY crates ./crates
 RUN cargo build --release --locked --bin spinmodes
 
 FROM debian:bookworm-slim

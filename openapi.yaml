@@ -1561,7 +1561,7 @@ components:
           type: object
           additionalProperties: false
           description: Every limit in force; `default` is the value when no flag or environment variable sets it.
-          required: [max_body_bytes, max_request_id_bytes, max_methods, max_speeds, max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_work, max_mode_shape_values, max_mode_shape_speeds, max_reference_frequencies, max_excitation_orders, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, min_nu, max_nu, max_hub_ratio, max_tip_mass_ratio, max_gradient_index, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, header_read_timeout_seconds, idle_timeout_seconds, write_timeout_seconds, max_connections, max_pending_response_bytes, shutdown_grace_seconds, max_header_bytes, max_sections, max_taper_ratio, max_batch_lines, max_batch_work, batch_timeout_seconds, inline_work]
+          required: [max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_reference_frequencies, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, min_nu, max_nu, max_hub_ratio, max_tip_mass_ratio, max_gradient_index, max_sections, max_taper_ratio, max_body_bytes, max_request_id_bytes, max_methods, max_speeds, max_work, max_mode_shape_values, max_mode_shape_speeds, max_excitation_orders, max_excitation_order, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, header_read_timeout_seconds, idle_timeout_seconds, write_timeout_seconds, max_connections, max_pending_response_bytes, shutdown_grace_seconds, max_header_bytes, max_header_lines, max_batch_lines, max_batch_work, batch_timeout_seconds, inline_work]
           properties:
             max_body_bytes:
               type: integer
@@ -1631,6 +1631,10 @@ components:
               type: integer
               default: 10
               description: Most excitation orders on a Campbell diagram.
+            max_excitation_order:
+              type: number
+              default: 1000
+              description: Largest excitation order (per-revolution multiple) on a Campbell diagram.
             max_coupled_dofs:
               type: integer
               default: 200
@@ -1731,6 +1735,10 @@ components:
               type: integer
               default: 32768
               description: Largest request head (request line and headers), bytes (431 beyond, no problem body).
+            max_header_lines:
+              type: integer
+              default: 64
+              description: Most header lines in one request (431 beyond).
             max_sections:
               type: integer
               default: 1000

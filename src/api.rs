@@ -46,13 +46,13 @@ pub const OPENAPI_YAML: &str = include_str!("../openapi.yaml");
 /// catcher, and the one middleware (request id, time limit, metrics, access log).
 pub fn app(state: AppState) -> Router {
     let around = middleware::Around {
-        timeout: Duration::from_secs_f64(state.limits.request_timeout_seconds.max(0.001)),
-        max_request_id_bytes: state.limits.max_request_id_bytes,
-        max_body_bytes: state.limits.max_body_bytes,
-        body_timeout: Duration::from_secs_f64(state.limits.body_timeout_seconds.max(0.001)),
+        timeout: Duration::from_secs_f64(state.limits.service.request_timeout_seconds.max(0.001)),
+        max_request_id_bytes: state.limits.service.max_request_id_bytes,
+        max_body_bytes: state.limits.service.max_body_bytes,
+        body_timeout: Duration::from_secs_f64(state.limits.service.body_timeout_seconds.max(0.001)),
         pending: state.pending.clone(),
     };
-    let body_limit = state.limits.max_body_bytes;
+    let body_limit = state.limits.service.max_body_bytes;
     let cors = cors_layer(&state.cors);
     let router = Router::new()
         .route("/", get(service::page))

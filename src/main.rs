@@ -10,11 +10,11 @@ use std::time::Duration;
 use clap::{Parser, Subcommand, ValueEnum};
 use spinmodes::api::connections::{Registry, Ticket, raise_open_file_limit};
 use spinmodes::api::json_body::parse_json;
-use spinmodes::api::limits::Limits;
+use spinmodes::api::limits::{Limits, ServiceLimits};
 use spinmodes::api::requests::{StudyRequest, frequencies};
 use spinmodes::api::response::FrequencyResponse;
 use spinmodes::api::{AppState, CorsPolicy, app};
-use spinmodes::cache::ModelCache;
+use spinmodes_model::cache::ModelCache;
 
 /// mimalloc instead of the system allocator: a request allocates and frees many small buffers
 /// (request, response, JSON), and glibc's malloc was 8 % of the server's time under load
@@ -61,54 +61,54 @@ struct ServeArgs {
     #[arg(long, env = "SPINMODES_LOG_FORMAT", value_enum, default_value = "text")]
     log_format: LogFormat,
     /// Largest request body, bytes.
-    #[arg(long, env = "SPINMODES_MAX_BODY_BYTES", default_value_t = Limits::default().max_body_bytes)]
+    #[arg(long, env = "SPINMODES_MAX_BODY_BYTES", default_value_t = Limits::default().service.max_body_bytes)]
     max_body_bytes: usize,
     /// Time limit per request, seconds.
-    #[arg(long, env = "SPINMODES_REQUEST_TIMEOUT", default_value_t = Limits::default().request_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_REQUEST_TIMEOUT", default_value_t = Limits::default().service.request_timeout_seconds)]
     request_timeout: f64,
     /// Time limit for the request body to arrive, seconds.
-    #[arg(long, env = "SPINMODES_BODY_TIMEOUT", default_value_t = Limits::default().body_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_BODY_TIMEOUT", default_value_t = Limits::default().service.body_timeout_seconds)]
     body_timeout: f64,
     /// Most speeds per request.
-    #[arg(long, env = "SPINMODES_MAX_SPEEDS", default_value_t = Limits::default().max_speeds)]
+    #[arg(long, env = "SPINMODES_MAX_SPEEDS", default_value_t = Limits::default().service.max_speeds)]
     max_speeds: usize,
     /// Largest work estimate per request (README "Work"; see `GET /v1/methods`).
-    #[arg(long, env = "SPINMODES_MAX_WORK", default_value_t = Limits::default().max_work)]
+    #[arg(long, env = "SPINMODES_MAX_WORK", default_value_t = Limits::default().service.max_work)]
     max_work: f64,
     /// Worker threads, each a single-threaded runtime serving the connections handed to it
     /// round robin (0: one per core). Heavy requests run on a separate blocking pool.
     #[arg(long, env = "SPINMODES_WORKERS", default_value_t = 0)]
     workers: usize,
     /// Heavy requests solved at once.
-    #[arg(long, env = "SPINMODES_MAX_CONCURRENT_HEAVY", default_value_t = Limits::default().max_concurrent_heavy)]
+    #[arg(long, env = "SPINMODES_MAX_CONCURRENT_HEAVY", default_value_t = Limits::default().service.max_concurrent_heavy)]
     max_concurrent_heavy: usize,
     /// Heavy requests that may wait for a slot before 503.
-    #[arg(long, env = "SPINMODES_MAX_QUEUED_HEAVY", default_value_t = Limits::default().max_queued_heavy)]
+    #[arg(long, env = "SPINMODES_MAX_QUEUED_HEAVY", default_value_t = Limits::default().service.max_queued_heavy)]
     max_queued_heavy: usize,
     /// Time from a request's first byte to its last header line, seconds.
-    #[arg(long, env = "SPINMODES_HEADER_READ_TIMEOUT", default_value_t = Limits::default().header_read_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_HEADER_READ_TIMEOUT", default_value_t = Limits::default().service.header_read_timeout_seconds)]
     header_read_timeout: f64,
     /// Time a kept-alive connection may stay idle, seconds.
-    #[arg(long, env = "SPINMODES_IDLE_TIMEOUT", default_value_t = Limits::default().idle_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_IDLE_TIMEOUT", default_value_t = Limits::default().service.idle_timeout_seconds)]
     idle_timeout: f64,
     /// Time a connection may refuse every write (a client not reading), seconds.
-    #[arg(long, env = "SPINMODES_WRITE_TIMEOUT", default_value_t = Limits::default().write_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_WRITE_TIMEOUT", default_value_t = Limits::default().service.write_timeout_seconds)]
     write_timeout: f64,
     /// Most open connections (0: the default, lowered to keep an eighth of the open-file limit
     /// free; the soft limit is raised to the hard one at start).
     #[arg(long, env = "SPINMODES_MAX_CONNECTIONS", default_value_t = 0)]
     max_connections: usize,
     /// Largest sum of answers built and not yet sent, bytes.
-    #[arg(long, env = "SPINMODES_MAX_PENDING_RESPONSE_BYTES", default_value_t = Limits::default().max_pending_response_bytes)]
+    #[arg(long, env = "SPINMODES_MAX_PENDING_RESPONSE_BYTES", default_value_t = Limits::default().service.max_pending_response_bytes)]
     max_pending_response_bytes: usize,
     /// Most lines in one `/v1/batch` body.
-    #[arg(long, env = "SPINMODES_MAX_BATCH_LINES", default_value_t = Limits::default().max_batch_lines)]
+    #[arg(long, env = "SPINMODES_MAX_BATCH_LINES", default_value_t = Limits::default().service.max_batch_lines)]
     max_batch_lines: usize,
     /// Largest total work of one batch (README "Work").
-    #[arg(long, env = "SPINMODES_MAX_BATCH_WORK", default_value_t = Limits::default().max_batch_work)]
+    #[arg(long, env = "SPINMODES_MAX_BATCH_WORK", default_value_t = Limits::default().service.max_batch_work)]
     max_batch_work: f64,
     /// Time limit of one batch, seconds.
-    #[arg(long, env = "SPINMODES_BATCH_TIMEOUT", default_value_t = Limits::default().batch_timeout_seconds)]
+    #[arg(long, env = "SPINMODES_BATCH_TIMEOUT", default_value_t = Limits::default().service.batch_timeout_seconds)]
     batch_timeout: f64,
     /// On SIGTERM, how long requests in flight may finish, seconds (default: the request
     /// time limit plus 5 s).
@@ -125,25 +125,28 @@ impl ServeArgs {
     fn limits(&self, open_files: u64) -> Limits {
         let cap = spinmodes::api::connections::default_max_connections(open_files);
         Limits {
-            header_read_timeout_seconds: self.header_read_timeout,
-            idle_timeout_seconds: self.idle_timeout,
-            write_timeout_seconds: self.write_timeout,
-            max_connections: match self.max_connections {
-                0 => cap.min(Limits::default().max_connections),
-                n => n,
+            service: ServiceLimits {
+                header_read_timeout_seconds: self.header_read_timeout,
+                idle_timeout_seconds: self.idle_timeout,
+                write_timeout_seconds: self.write_timeout,
+                max_connections: match self.max_connections {
+                    0 => cap.min(ServiceLimits::default().max_connections),
+                    n => n,
+                },
+                max_pending_response_bytes: self.max_pending_response_bytes,
+                shutdown_grace_seconds: self.shutdown_grace.unwrap_or(self.request_timeout + 5.0),
+                max_body_bytes: self.max_body_bytes,
+                request_timeout_seconds: self.request_timeout,
+                body_timeout_seconds: self.body_timeout,
+                max_speeds: self.max_speeds,
+                max_work: self.max_work,
+                max_concurrent_heavy: self.max_concurrent_heavy.max(1),
+                max_queued_heavy: self.max_queued_heavy,
+                max_batch_lines: self.max_batch_lines,
+                max_batch_work: self.max_batch_work,
+                batch_timeout_seconds: self.batch_timeout,
+                ..ServiceLimits::default()
             },
-            max_pending_response_bytes: self.max_pending_response_bytes,
-            shutdown_grace_seconds: self.shutdown_grace.unwrap_or(self.request_timeout + 5.0),
-            max_body_bytes: self.max_body_bytes,
-            request_timeout_seconds: self.request_timeout,
-            body_timeout_seconds: self.body_timeout,
-            max_speeds: self.max_speeds,
-            max_work: self.max_work,
-            max_concurrent_heavy: self.max_concurrent_heavy.max(1),
-            max_queued_heavy: self.max_queued_heavy,
-            max_batch_lines: self.max_batch_lines,
-            max_batch_work: self.max_batch_work,
-            batch_timeout_seconds: self.batch_timeout,
             ..Limits::default()
         }
     }
@@ -186,7 +189,7 @@ fn solve(args: SolveArgs) -> ExitCode {
     let result = parse_json::<StudyRequest>(&body)
         .and_then(|request| frequencies::study(&request, &limits))
         .and_then(|study| {
-            let solved = spinmodes::study::solve(&study, &ModelCache::new(0))?;
+            let solved = spinmodes_model::study::solve(&study, &ModelCache::new(0))?;
             Ok(FrequencyResponse::new(&study, solved))
         });
     match result {
@@ -210,7 +213,7 @@ fn solve(args: SolveArgs) -> ExitCode {
 
 fn serve(args: ServeArgs) -> ExitCode {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info"));
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
     // Log lines go through a channel to a writer thread that batches them into one write per
     // burst (a write per request line cost about a tenth of the throughput under load); the
     // guard flushes what is left when the server stops. Not lossy: a full channel blocks.
@@ -285,7 +288,7 @@ fn serve(args: ServeArgs) -> ExitCode {
         addr = %addr,
         threads,
         open_files,
-        max_connections = state.limits.max_connections,
+        max_connections = state.limits.service.max_connections,
         "spinmodes listening"
     );
     runtime.block_on(async move {

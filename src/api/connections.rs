@@ -37,9 +37,6 @@ use tokio::sync::{Notify, watch};
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
 
-/// Most header lines in one request (hyper's parser answers 431 beyond).
-pub const MAX_HEADERS: usize = 64;
-
 /// A connection's phase, as the watchdog sees it.
 const IDLE: u8 = 0;
 const READING_HEAD: u8 = 1;
@@ -120,6 +117,8 @@ pub struct Registry {
     /// Largest request head ([`Limits::max_header_bytes`]): real clients send a few hundred
     /// bytes; the bound keeps a connection's read buffer small whatever it sends.
     max_header_bytes: usize,
+    /// Most header lines ([`Limits::max_header_lines`]; hyper's parser answers 431 beyond).
+    max_header_lines: usize,
     epoch: Instant,
     next: AtomicU64,
     open: Mutex<HashMap<u64, Arc<Connection>>>,
@@ -146,12 +145,13 @@ impl Registry {
     pub fn new(limits: &Limits) -> Arc<Self> {
         let seconds = |s: f64| Duration::from_secs_f64(s.max(0.001));
         Arc::new(Self {
-            header_read: seconds(limits.header_read_timeout_seconds),
-            idle: seconds(limits.idle_timeout_seconds),
-            write: seconds(limits.write_timeout_seconds),
-            grace: seconds(limits.shutdown_grace_seconds),
-            max: limits.max_connections.max(1),
-            max_header_bytes: limits.max_header_bytes.max(1024),
+            header_read: seconds(limits.service.header_read_timeout_seconds),
+            idle: seconds(limits.service.idle_timeout_seconds),
+            write: seconds(limits.service.write_timeout_seconds),
+            grace: seconds(limits.service.shutdown_grace_seconds),
+            max: limits.service.max_connections.max(1),
+            max_header_bytes: limits.service.max_header_bytes.max(1024),
+            max_header_lines: limits.service.max_header_lines,
             epoch: Instant::now(),
             next: AtomicU64::new(0),
             open: Mutex::new(HashMap::new()),
@@ -300,7 +300,7 @@ impl Registry {
             // time, and the two timeouts differ.
             .header_read_timeout(None)
             .max_header_size(self.max_header_bytes)
-            .max_headers(MAX_HEADERS)
+            .max_headers(self.max_header_lines)
             .keep_alive(true);
         let served = http.serve_connection(io, service);
         tokio::pin!(served);
@@ -596,6 +596,7 @@ impl PendingBytes {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::api::limits::ServiceLimits;
 
     #[test]
     fn the_default_cap_keeps_descriptors_in_reserve() {
@@ -608,7 +609,10 @@ mod tests {
     #[test]
     fn at_the_cap_the_oldest_idle_connection_makes_room() {
         let limits = Limits {
-            max_connections: 2,
+            service: ServiceLimits {
+                max_connections: 2,
+                ..ServiceLimits::default()
+            },
             ..Limits::default()
         };
         let registry = Registry::new(&limits);

@@ -5,8 +5,8 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use crate::error::ModelError;
-use crate::study::{StudyError, StudyPart};
+use spinmodes_model::error::ModelError;
+use spinmodes_model::study::{StudyError, StudyPart};
 
 /// Media type of every error body.
 pub const PROBLEM_JSON: &str = "application/problem+json";
@@ -125,7 +125,7 @@ impl ApiError {
                 "solver-failed",
                 format!("the eigen-solver did not converge for this input: {reason}"),
             ),
-            ModelError::Stopped(crate::work::StopReason::Budget) => Self::new(
+            ModelError::Stopped(spinmodes_model::error::StopReason::Budget) => Self::new(
                 StatusCode::UNPROCESSABLE_ENTITY,
                 "too-much-work",
                 "the solve needed more work than the request's estimate (a retried \

@@ -36,7 +36,8 @@ where
                 ));
             }
         }
-        let body_timeout = Duration::from_secs_f64(state.limits.body_timeout_seconds.max(0.001));
+        let body_timeout =
+            Duration::from_secs_f64(state.limits.service.body_timeout_seconds.max(0.001));
         let read = tokio::time::timeout(body_timeout, Bytes::from_request(req, state))
             .await
             .map_err(|_| {
@@ -45,7 +46,7 @@ where
                     "body-timeout",
                     format!(
                         "the request body did not arrive within {} s",
-                        state.limits.body_timeout_seconds
+                        state.limits.service.body_timeout_seconds
                     ),
                 )
             })?;
@@ -54,7 +55,7 @@ where
                 ApiError::new(
                     StatusCode::PAYLOAD_TOO_LARGE,
                     "body-too-large",
-                    "the request body exceeds the size limit (see /v1/methods, limits.max_body_bytes)",
+                    "the request body exceeds the size limit (see /v1/methods, limits.service.max_body_bytes)",
                 )
             } else {
                 ApiError::new(

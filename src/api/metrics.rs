@@ -10,8 +10,8 @@ use std::time::Duration;
 
 use metrics_exporter_prometheus::{Matcher, PrometheusBuilder, PrometheusHandle};
 
-use crate::cache::CacheOutcome;
-use crate::study::Solved;
+use spinmodes_model::cache::CacheOutcome;
+use spinmodes_model::study::Solved;
 
 /// The process-wide Prometheus recorder (the `metrics` facade is global by design; installed
 /// once, shared by every router in the process).

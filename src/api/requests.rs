@@ -19,14 +19,14 @@ use crate::api::inputs::profile::{SectionInput, physical_table};
 use crate::api::inputs::speeds::SpeedsInput;
 use crate::api::inputs::{RangeInput, count, present};
 use crate::api::limits::Limits;
-use crate::basis::Discretization;
-use crate::coupled::Coupling;
-use crate::material::BendingAxis;
 use crate::objects_only;
-use crate::problem::{Bending, PAPER_SPEED_RATIOS, Problem};
-use crate::profile::Profile;
-use crate::study::Study;
-use crate::units::{FrequencyUnit, SpeedUnit, TimeScale};
+use spinmodes_model::basis::Discretization;
+use spinmodes_model::coupled::Coupling;
+use spinmodes_model::material::BendingAxis;
+use spinmodes_model::problem::{Bending, PAPER_SPEED_RATIOS, Problem};
+use spinmodes_model::profile::Profile;
+use spinmodes_model::study::Study;
+use spinmodes_model::units::{FrequencyUnit, SpeedUnit, TimeScale};
 
 /// Default number of frequencies per speed.
 pub const DEFAULT_NUM_FREQUENCIES: usize = 5;
@@ -265,7 +265,7 @@ impl StudyRequest {
             "/num_frequencies",
             self.num_frequencies.unwrap_or(DEFAULT_NUM_FREQUENCIES),
             1,
-            limits.max_num_frequencies,
+            limits.model.max_num_frequencies,
         )?;
         // A method with fewer DOFs than `k` reports all it has (AMM with 4 modes beside FEM
         // with 20 DOFs, the paper's comparison); a `k` no method can give is an error.
@@ -281,21 +281,21 @@ impl StudyRequest {
         let mode_shape_stations = self.mode_shape_stations(rules, limits)?;
         let reference = self.reference.unwrap_or(false);
         if reference {
-            if k > limits.max_reference_frequencies {
+            if k > limits.model.max_reference_frequencies {
                 return Err(ApiError::too_much_work(
                     "/num_frequencies",
                     format!(
                         "the reference gives at most {} frequencies, {k} asked",
-                        limits.max_reference_frequencies
+                        limits.model.max_reference_frequencies
                     ),
                 ));
             }
-            if speeds.len() > limits.max_reference_speeds {
+            if speeds.len() > limits.service.max_reference_speeds {
                 return Err(ApiError::too_much_work(
                     "/reference",
                     format!(
                         "a reference is computed for at most {} speeds, {} given",
-                        limits.max_reference_speeds,
+                        limits.service.max_reference_speeds,
                         speeds.len()
                     ),
                 ));
@@ -347,7 +347,7 @@ impl StudyRequest {
                  themselves; bending_axis \"neutral\" is for the bending-only model",
             ));
         }
-        if study.work() > limits.max_work {
+        if study.work() > limits.service.max_work {
             return Err(ApiError::too_much_work(
                 "/methods",
                 format!(
@@ -355,7 +355,7 @@ impl StudyRequest {
                      the reference's refinements; README \"Work\") = {:.3e} exceeds the limit \
                      {:.3e}: use fewer speeds or frequencies, or coarser discretisations",
                     study.work(),
-                    limits.max_work
+                    limits.service.max_work
                 ),
             ));
         }
@@ -364,13 +364,13 @@ impl StudyRequest {
             * study.methods.len()
             * k
             * study.mode_shape_stations;
-        if shape_values > limits.max_mode_shape_values {
+        if shape_values > limits.service.max_mode_shape_values {
             return Err(ApiError::too_much_work(
                 "/mode_shape_stations",
                 format!(
                     "speeds × methods × modes × stations = {shape_values} mode-shape values \
                      exceeds the limit {}",
-                    limits.max_mode_shape_values
+                    limits.service.max_mode_shape_values
                 ),
             ));
         }
@@ -441,7 +441,7 @@ impl StudyRequest {
         flap: &Problem,
         time_scale: Option<TimeScale>,
         limits: &Limits,
-    ) -> Result<crate::study::LagFamily, ApiError> {
+    ) -> Result<spinmodes_model::study::LagFamily, ApiError> {
         let (nu, profile) = match (&self.sections, time_scale) {
             (Some(sections), Some(flap_t)) => {
                 let (_, lag_t, profile) =
@@ -460,7 +460,7 @@ impl StudyRequest {
         };
         let problem = Problem::new(nu, flap.hub_ratio, flap.tip_mass_ratio, Bending::Chordwise)
             .map_err(|e| ApiError::from_model(e, "/sections"))?;
-        Ok(crate::study::LagFamily { problem, profile })
+        Ok(spinmodes_model::study::LagFamily { problem, profile })
     }
 
     fn speeds_input(&self) -> SpeedsInput<'_> {
@@ -494,7 +494,7 @@ impl StudyRequest {
                 "/mode_shape_stations",
                 stations.unwrap_or(default),
                 2,
-                limits.max_mode_shape_stations,
+                limits.model.max_mode_shape_stations,
             ),
         }
     }
@@ -539,13 +539,13 @@ impl StudyRequest {
             ));
         }
         for (i, m) in study.methods.iter().enumerate() {
-            if m.dofs() > limits.max_coupled_dofs {
+            if m.dofs() > limits.model.max_coupled_dofs {
                 return Err(ApiError::too_much_work(
                     format!("/methods/{i}"),
                     format!(
                         "the coupled models take at most {} transverse DOFs per method (dense \
                          solves), this one has {}",
-                        limits.max_coupled_dofs,
+                        limits.model.max_coupled_dofs,
                         m.dofs()
                     ),
                 ));

@@ -8,9 +8,9 @@
 
 use serde::Serialize;
 
-use crate::basis::Discretization;
-use crate::study::{MethodTable, ModalRow, Solved, Study, mode_type};
-use crate::units::TimeScale;
+use spinmodes_model::basis::Discretization;
+use spinmodes_model::study::{MethodTable, ModalRow, Solved, Study, mode_type};
+use spinmodes_model::units::TimeScale;
 
 /// The whole answer.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -157,7 +157,7 @@ impl FrequencyResponse {
             },
             units: Units::default(),
             mode_shape_stations: (study.mode_shape_stations > 0)
-                .then(|| crate::solve::stations(study.mode_shape_stations)),
+                .then(|| spinmodes_model::solve::stations(study.mode_shape_stations)),
             tables,
             reference,
         }
@@ -183,10 +183,14 @@ pub fn discretization_json(d: &Discretization) -> serde_json::Value {
 impl Row {
     /// One speed's row in every unit: `γ` and, for a physical study, the speed as given and
     /// its conversions, `ω̄` and `ω`, `f` by [`TimeScale`].
-    pub fn new(row: ModalRow, t: Option<TimeScale>, bending: crate::problem::Bending) -> Self {
+    pub fn new(
+        row: ModalRow,
+        t: Option<TimeScale>,
+        bending: spinmodes_model::problem::Bending,
+    ) -> Self {
         let frequencies = row.frequencies();
         let mode_labels = (row.families.is_some() || row.axial_fractions.is_some())
-            .then(|| crate::study::tracking::mode_labels(&row, bending));
+            .then(|| spinmodes_model::study::tracking::mode_labels(&row, bending));
         let physical = |convert: fn(TimeScale, f64) -> f64| {
             t.map(|t| {
                 frequencies

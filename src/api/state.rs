@@ -10,8 +10,8 @@ use tokio::sync::Semaphore;
 use crate::api::connections::PendingBytes;
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
-use crate::cache::ModelCache;
-use crate::work::Meter;
+use spinmodes_model::cache::ModelCache;
+use spinmodes_model::work::Meter;
 
 /// Cancels its meter when dropped: a request whose future is dropped stops its solve.
 pub(crate) struct CancelOnDrop(pub(crate) Arc<Meter>);
@@ -97,11 +97,11 @@ impl AppState {
     pub fn with_cors(cache_bytes: u64, limits: Limits, cors: CorsPolicy) -> Self {
         Self(Arc::new(Shared {
             cache: ModelCache::new(cache_bytes),
-            workers: Arc::new(Semaphore::new(limits.max_concurrent_heavy.max(1))),
+            workers: Arc::new(Semaphore::new(limits.service.max_concurrent_heavy.max(1))),
             queue: Arc::new(Semaphore::new(
-                limits.max_concurrent_heavy.max(1) + limits.max_queued_heavy,
+                limits.service.max_concurrent_heavy.max(1) + limits.service.max_queued_heavy,
             )),
-            pending: Arc::new(PendingBytes::new(limits.max_pending_response_bytes)),
+            pending: Arc::new(PendingBytes::new(limits.service.max_pending_response_bytes)),
             limits,
             metrics: crate::api::metrics::handle(),
 
@@ -128,10 +128,11 @@ impl AppState {
         T: Send + 'static,
         F: FnOnce(&ModelCache) -> Result<T, ApiError> + Send + 'static,
     {
-        let timeout = std::time::Duration::from_secs_f64(self.limits.request_timeout_seconds);
+        let timeout =
+            std::time::Duration::from_secs_f64(self.limits.service.request_timeout_seconds);
         let meter = Meter::new(work, Some(std::time::Instant::now() + timeout));
-        if work <= self.limits.inline_work && !heavy {
-            return crate::work::within(&meter, || job(&self.cache));
+        if work <= self.limits.service.inline_work && !heavy {
+            return spinmodes_model::work::within(&meter, || job(&self.cache));
         }
         let _cancel = CancelOnDrop(meter.clone());
         let queued = self.queue.clone().try_acquire_owned().map_err(|_| {
@@ -156,7 +157,7 @@ impl AppState {
             use std::sync::atomic::Ordering::SeqCst;
             let _slots = (queued, running);
             counter.fetch_add(1, SeqCst);
-            let result = crate::work::within(&meter, || job(&cache));
+            let result = spinmodes_model::work::within(&meter, || job(&cache));
             counter.fetch_sub(1, SeqCst);
             result
         })

@@ -1,5 +1,5 @@
 //! Every SVG answer: the charts drawn from the answers' own data by [`crate::api::plot`],
-//! axes in the units the request asked for (converted by [`crate::units`]). A method keeps its
+//! axes in the units the request asked for (converted by [`spinmodes_model::units`]). A method keeps its
 //! dash pattern and a mode its colour ([`colour_order`]) in every figure.
 
 use serde_json::Value;
@@ -10,8 +10,8 @@ use crate::api::requests::campbell::CampbellStudy;
 use crate::api::requests::sweep::SweepStudy;
 use crate::api::views::transient::TransientResponse;
 use crate::api::views::{CampbellResponse, ModeShapesResponse, SweepResponse};
-use crate::coupled::Coupling;
-use crate::units::{TimeScale, frequency_in, speed_in};
+use spinmodes_model::coupled::Coupling;
+use spinmodes_model::units::{TimeScale, frequency_in, speed_in};
 
 /// `"FEM, 10 elements"`: a method's legend entry, short enough for a column-wide figure.
 fn method_label(method: &str, discretization: &Value) -> String {
@@ -73,7 +73,7 @@ fn short(x: f64) -> String {
     format!("{x}")
 }
 
-/// The Campbell diagram: each tracked mode ([`crate::study::tracking`]) against speed, a
+/// The Campbell diagram: each tracked mode ([`spinmodes_model::study::tracking`]) against speed, a
 /// colour per mode and a dash pattern per method (a weak link starts another track, drawn
 /// apart); per-revolution
 /// lines grey and labelled at their ends; crossings circled.

@@ -9,8 +9,8 @@ use serde_json::Value;
 
 use crate::api::requests::Axes;
 use crate::api::response::{FrequencyResponse, Parameters, Units, discretization_json};
-use crate::study::campbell::Excitation;
-use crate::study::{Solved, Study, unit_tip};
+use spinmodes_model::study::campbell::Excitation;
+use spinmodes_model::study::{Solved, Study, unit_tip};
 
 /// Where a mode meets an excitation line `ω̄ = order · γ`.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -45,7 +45,7 @@ pub struct ExcitationOut {
     pub crossings: Vec<Crossing>,
 }
 
-/// One mode followed across the speeds of one table ([`crate::study::tracking`]).
+/// One mode followed across the speeds of one table ([`spinmodes_model::study::tracking`]).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct TrackOut {
     /// The table's index in `tables`.
@@ -78,7 +78,7 @@ pub struct TrackPoint {
 pub struct Tracking {
     /// `"mac"`: the mass-weighted modal assurance criterion between neighbouring speeds.
     pub criterion: &'static str,
-    /// [`crate::study::tracking::WEAK_LINK_MAC`].
+    /// [`spinmodes_model::study::tracking::WEAK_LINK_MAC`].
     pub weak_link_mac: f64,
     /// Stations at which bending shapes were sampled for the MAC (`null`: the coupled
     /// models' own vectors).
@@ -116,7 +116,7 @@ impl CampbellResponse {
             .iter()
             .enumerate()
             .flat_map(|(i, table)| {
-                crate::study::tracking::track_table(
+                spinmodes_model::study::tracking::track_table(
                     table,
                     study.problem.bending,
                     &study.profile,
@@ -143,8 +143,8 @@ impl CampbellResponse {
             .collect();
         let tracking = Tracking {
             criterion: "mac",
-            weak_link_mac: crate::study::tracking::WEAK_LINK_MAC,
-            stations: (study.coupling == crate::coupled::Coupling::Bending)
+            weak_link_mac: spinmodes_model::study::tracking::WEAK_LINK_MAC,
+            stations: (study.coupling == spinmodes_model::coupled::Coupling::Bending)
                 .then_some(study.mode_shape_stations),
         };
         let mut study = study.clone();
@@ -168,7 +168,7 @@ impl CampbellResponse {
                         mode: c.mode,
                         label: format!(
                             "{} {}",
-                            crate::study::tracking::family_name(c.family),
+                            spinmodes_model::study::tracking::family_name(c.family),
                             c.mode
                         ),
                         speed_ratio: c.speed_ratio,
@@ -241,7 +241,7 @@ pub struct ShapeMode {
     pub polynomial: Option<PolynomialJson>,
 }
 
-/// An ElastoDyn mode-shape polynomial ([`crate::polynomials`]).
+/// An ElastoDyn mode-shape polynomial ([`spinmodes_model::polynomials`]).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct PolynomialJson {
     /// `C_2 … C_6`.
@@ -279,12 +279,13 @@ impl ModeShapesResponse {
     /// The shapes of a solved study, each scaled to unit tip deflection ([`unit_tip`]), with
     /// their ElastoDyn polynomials when `polynomials`.
     pub fn new(study: &Study, solved: Solved, polynomials: bool) -> Self {
-        let stations = crate::solve::stations(study.mode_shape_stations);
+        let stations = spinmodes_model::solve::stations(study.mode_shape_stations);
         let mut shapes = Vec::new();
         for table in &solved.tables {
             for row in &table.rows {
                 let frequencies = row.frequencies();
-                let labels = crate::study::tracking::mode_labels(row, study.problem.bending);
+                let labels =
+                    spinmodes_model::study::tracking::mode_labels(row, study.problem.bending);
                 let modes = row
                     .shapes
                     .iter()
@@ -293,7 +294,7 @@ impl ModeShapesResponse {
                     .map(|(m, w)| {
                         let deflection = unit_tip(w);
                         let polynomial = polynomials
-                            .then(|| crate::polynomials::fit(&stations, &deflection).ok())
+                            .then(|| spinmodes_model::polynomials::fit(&stations, &deflection).ok())
                             .flatten()
                             .map(|p| PolynomialJson {
                                 coefficients: p.coefficients,

@@ -306,8 +306,11 @@ async fn unknown_routes_and_methods_are_problems() {
 #[tokio::test]
 async fn time_limit_exceeded_is_503_problem() {
     let limits = spinmodes::api::limits::Limits {
-        request_timeout_seconds: 0.001,
-        ..Default::default()
+        service: spinmodes::api::limits::ServiceLimits {
+            request_timeout_seconds: 0.001,
+            ..spinmodes::api::limits::ServiceLimits::default()
+        },
+        ..spinmodes::api::limits::Limits::default()
     };
     let s = Server::with(spinmodes::api::AppState::new(0, limits)).await;
     let request = json!({"methods": [{"method": "fem", "elements": 10_000}], "speed_ratios": [1, 2, 3, 4, 5]});

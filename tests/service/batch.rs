@@ -3,7 +3,7 @@
 
 use serde_json::{Value, json};
 use spinmodes::api::AppState;
-use spinmodes::api::limits::Limits;
+use spinmodes::api::limits::{Limits, ServiceLimits};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 
 use crate::server::{Server, assert_conforms};
@@ -126,7 +126,10 @@ async fn the_csv_form_is_one_long_table_with_a_line_column() {
 #[tokio::test]
 async fn the_batch_limits_are_enforced_with_clear_errors() {
     let limits = Limits {
-        max_batch_lines: 3,
+        service: ServiceLimits {
+            max_batch_lines: 3,
+            ..ServiceLimits::default()
+        },
         ..Limits::default()
     };
     let s = Server::with(AppState::new(16 << 20, limits)).await;

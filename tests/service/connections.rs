@@ -50,7 +50,7 @@ const HEALTH: &[u8] = b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n";
 async fn a_slow_loris_head_is_closed_at_the_header_read_timeout() {
     let s = Server::with(AppState::new(
         1 << 20,
-        limits(|l| l.header_read_timeout_seconds = 0.5),
+        limits(|l| l.service.header_read_timeout_seconds = 0.5),
     ))
     .await;
     let mut loris = connect(&s).await;
@@ -87,8 +87,8 @@ async fn an_idle_keep_alive_connection_is_closed_at_the_idle_timeout_not_before(
     let s = Server::with(AppState::new(
         1 << 20,
         limits(|l| {
-            l.idle_timeout_seconds = 1.0;
-            l.header_read_timeout_seconds = 0.2;
+            l.service.idle_timeout_seconds = 1.0;
+            l.service.header_read_timeout_seconds = 0.2;
         }),
     ))
     .await;
@@ -110,7 +110,11 @@ async fn an_idle_keep_alive_connection_is_closed_at_the_idle_timeout_not_before(
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn past_the_cap_the_oldest_idle_connection_makes_room() {
-    let s = Server::with(AppState::new(1 << 20, limits(|l| l.max_connections = 4))).await;
+    let s = Server::with(AppState::new(
+        1 << 20,
+        limits(|l| l.service.max_connections = 4),
+    ))
+    .await;
     let mut idle = Vec::new();
     for _ in 0..4 {
         let mut c = connect(&s).await;
@@ -135,8 +139,8 @@ async fn past_the_cap_with_every_connection_busy_a_newcomer_gets_503() {
     let s = Server::with(AppState::new(
         1 << 20,
         limits(|l| {
-            l.max_connections = 2;
-            l.body_timeout_seconds = 5.0;
+            l.service.max_connections = 2;
+            l.service.body_timeout_seconds = 5.0;
         }),
     ))
     .await;
@@ -217,8 +221,8 @@ async fn answers_waiting_for_clients_that_never_read_are_timed_out_and_bounded()
     let state = AppState::new(
         64 << 20,
         limits(|l| {
-            l.write_timeout_seconds = 1.0;
-            l.request_timeout_seconds = 120.0;
+            l.service.write_timeout_seconds = 1.0;
+            l.service.request_timeout_seconds = 120.0;
         }),
     );
     let pending = state.pending.clone();
@@ -258,7 +262,7 @@ async fn answers_waiting_for_clients_that_never_read_are_timed_out_and_bounded()
 
     let s = Server::with(AppState::new(
         64 << 20,
-        limits(|l| l.max_pending_response_bytes = 1 << 20),
+        limits(|l| l.service.max_pending_response_bytes = 1 << 20),
     ))
     .await;
     let (status, _, problem) = s

@@ -298,55 +298,79 @@ async fn every_limit_is_served_and_declared_with_its_value() {
         let p = &schemas[schema]["properties"];
         assert_eq!(
             p["num_frequencies"]["maximum"],
-            json!(l.max_num_frequencies)
+            json!(l.model.max_num_frequencies)
         );
         assert_eq!(
             p["mode_shape_stations"]["maximum"],
-            json!(l.max_mode_shape_stations)
+            json!(l.model.max_mode_shape_stations)
         );
-        assert_eq!(p["methods"]["maxItems"], json!(l.max_methods));
+        assert_eq!(p["methods"]["maxItems"], json!(l.service.max_methods));
     }
     assert_eq!(
         schemas["SpeedList"]["maxItems"],
-        json!(l.max_speeds),
+        json!(l.service.max_speeds),
         "SpeedList"
     );
     let d = &schemas["Dimensionless"]["properties"];
-    assert_eq!(d["nu"]["minimum"].as_f64(), Some(l.min_nu));
-    assert_eq!(d["nu"]["maximum"].as_f64(), Some(l.max_nu));
-    assert_eq!(d["hub_ratio"]["maximum"].as_f64(), Some(l.max_hub_ratio));
+    assert_eq!(d["nu"]["minimum"].as_f64(), Some(l.model.min_nu));
+    assert_eq!(d["nu"]["maximum"].as_f64(), Some(l.model.max_nu));
+    assert_eq!(
+        d["hub_ratio"]["maximum"].as_f64(),
+        Some(l.model.max_hub_ratio)
+    );
     assert_eq!(
         d["tip_mass_ratio"]["maximum"].as_f64(),
-        Some(l.max_tip_mass_ratio)
+        Some(l.model.max_tip_mass_ratio)
     );
     for table in ["SectionTable", "RelativeSectionTable"] {
-        assert_eq!(schemas[table]["maxItems"], json!(l.max_sections), "{table}");
+        assert_eq!(
+            schemas[table]["maxItems"],
+            json!(l.model.max_sections),
+            "{table}"
+        );
     }
     for field in ["width_ratio", "thickness_ratio"] {
         let p = &schemas["Taper"]["properties"][field];
         assert_eq!(
             p["maximum"].as_f64(),
-            Some(l.max_taper_ratio),
+            Some(l.model.max_taper_ratio),
             "Taper.{field}"
         );
     }
     let n = &schemas["Material"]["properties"]["gradient_index"];
-    assert_eq!(n["maximum"].as_f64(), Some(l.max_gradient_index));
+    assert_eq!(n["maximum"].as_f64(), Some(l.model.max_gradient_index));
+    let orders = &schemas["CampbellRequest"]["properties"]["excitation_orders"];
+    assert_eq!(orders["maxItems"], json!(l.service.max_excitation_orders));
+    assert_eq!(
+        orders["items"]["maximum"].as_f64(),
+        Some(l.service.max_excitation_order)
+    );
     let readme = include_str!("../../README.md");
     for (name, value) in [
-        ("speeds per request", l.max_speeds.to_string()),
-        ("frequencies per speed", l.max_num_frequencies.to_string()),
-        ("methods per request", l.max_methods.to_string()),
-        ("physical ranges", format!("{:e}", l.min_nu)),
-        ("physical ranges", format!("{:e}", l.max_nu)),
-        ("physical ranges", format!("≤ {}", l.max_hub_ratio)),
+        ("speeds per request", l.service.max_speeds.to_string()),
+        (
+            "frequencies per speed",
+            l.model.max_num_frequencies.to_string(),
+        ),
+        ("methods per request", l.service.max_methods.to_string()),
+        ("physical ranges", format!("{:e}", l.model.min_nu)),
+        ("physical ranges", format!("{:e}", l.model.max_nu)),
+        ("physical ranges", format!("≤ {}", l.model.max_hub_ratio)),
         (
             "client request id",
-            format!("{} bytes", l.max_request_id_bytes),
+            format!("{} bytes", l.service.max_request_id_bytes),
         ),
         (
             "Request heads over",
-            format!("{} KiB", l.max_header_bytes / 1024),
+            format!("{} KiB", l.service.max_header_bytes / 1024),
+        ),
+        (
+            "Request heads over",
+            format!("{} header lines", l.service.max_header_lines),
+        ),
+        (
+            "excitation orders / gradient indices",
+            format!("at most {}", l.service.max_excitation_order),
         ),
     ] {
         let line = readme

@@ -3,7 +3,7 @@
 use crate::server::*;
 use serde_json::json;
 use spinmodes::api::AppState;
-use spinmodes::api::limits::Limits;
+use spinmodes::api::limits::{Limits, ServiceLimits};
 use std::time::Duration;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 
@@ -176,7 +176,10 @@ async fn a_100_megabyte_body_is_refused_without_reading_it() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_body_that_trickles_in_is_timed_out() {
     let limits = Limits {
-        body_timeout_seconds: 0.5,
+        service: ServiceLimits {
+            body_timeout_seconds: 0.5,
+            ..ServiceLimits::default()
+        },
         ..Limits::default()
     };
     let s = Server::with(AppState::new(1 << 20, limits)).await;
@@ -236,15 +239,15 @@ async fn extreme_groups_are_refused_naming_the_field_and_the_corners_answer() {
         }
     }
     let limits = spinmodes::api::limits::Limits::default();
-    for nu in [limits.min_nu, limits.max_nu] {
+    for nu in [limits.model.min_nu, limits.model.max_nu] {
         for (hub, tip) in [
             (0.0, 0.0),
-            (limits.max_hub_ratio, limits.max_tip_mass_ratio),
+            (limits.model.max_hub_ratio, limits.model.max_tip_mass_ratio),
         ] {
             for bending in ["chordwise", "flapwise"] {
                 let body = json!({"dimensionless": {"nu": nu, "hub_ratio": hub, "tip_mass_ratio": tip},
                                   "bending": bending,
-                                  "speed_ratios": [0, 1, limits.max_speed_ratio]});
+                                  "speed_ratios": [0, 1, limits.model.max_speed_ratio]});
                 let (status, answer) = s.post("/v1/frequencies", &body).await;
                 assert_eq!(status, 200, "{body}: {answer}");
             }
@@ -275,7 +278,9 @@ async fn request_ids_and_error_bodies_are_bounded() {
         .await
         .unwrap();
     let echoed = r.headers()["x-request-id"].to_str().unwrap().to_string();
-    let limit = spinmodes::api::limits::Limits::default().max_request_id_bytes;
+    let limit = spinmodes::api::limits::Limits::default()
+        .service
+        .max_request_id_bytes;
     assert!(
         echoed.len() <= limit && echoed != long_id,
         "{}",

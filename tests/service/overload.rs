@@ -4,13 +4,16 @@
 use crate::server::*;
 use serde_json::json;
 use spinmodes::api::AppState;
-use spinmodes::api::limits::Limits;
+use spinmodes::api::limits::{Limits, ServiceLimits};
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn large_requests_cannot_starve_small_ones() {
     let limits = Limits {
-        max_concurrent_heavy: 1,
-        max_queued_heavy: 1,
+        service: ServiceLimits {
+            max_concurrent_heavy: 1,
+            max_queued_heavy: 1,
+            ..ServiceLimits::default()
+        },
         ..Limits::default()
     };
     let s = Server::with(AppState::new(64 << 20, limits)).await;
@@ -92,9 +95,12 @@ pub fn heavy_body(shift: f64) -> serde_json::Value {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_timed_out_solve_stops_and_keeps_its_slot_until_it_has() {
     let limits = Limits {
-        max_concurrent_heavy: 1,
-        max_queued_heavy: 8,
-        request_timeout_seconds: 0.3,
+        service: ServiceLimits {
+            max_concurrent_heavy: 1,
+            max_queued_heavy: 8,
+            request_timeout_seconds: 0.3,
+            ..ServiceLimits::default()
+        },
         ..Limits::default()
     };
     let state = AppState::new(0, limits);

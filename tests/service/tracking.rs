@@ -276,11 +276,11 @@ async fn both_planes_answer_on_the_tables_and_are_refused_where_they_do_not_appl
     }
 }
 
-/// The tracking constants have one home (`src/study/tracking.rs`); the answer serves it and the
+/// The tracking constants have one home (`crates/model/src/study/tracking.rs`); the answer serves it and the
 /// documents that quote it are held to it.
 #[tokio::test]
 async fn the_weak_link_threshold_and_tracking_stations_are_the_libraries() {
-    use spinmodes::study::tracking::{TRACKING_STATIONS, WEAK_LINK_MAC};
+    use spinmodes_model::study::tracking::{TRACKING_STATIONS, WEAK_LINK_MAC};
     let s = Server::start().await;
     let (_, campbell) = s.post("/v1/campbell", &json!({"num_frequencies": 2})).await;
     assert_eq!(campbell["tracking"]["weak_link_mac"], WEAK_LINK_MAC);

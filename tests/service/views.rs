@@ -185,7 +185,7 @@ async fn reference_agrees_with_the_strong_form_and_shows_amm_drifting() {
         assert_conforms("FrequencyResponse", &response);
         let reference = &response["reference"];
         assert_eq!(reference["converged"], true, "{reference}");
-        let p = spinmodes::Problem::new(
+        let p = spinmodes_model::Problem::new(
             dimensionless["nu"].as_f64().unwrap(),
             dimensionless
                 .get("hub_ratio")
@@ -196,14 +196,14 @@ async fn reference_agrees_with_the_strong_form_and_shows_amm_drifting() {
                 .and_then(Value::as_f64)
                 .unwrap_or(0.0),
             if bending == "flapwise" {
-                spinmodes::Bending::Flapwise
+                spinmodes_model::Bending::Flapwise
             } else {
-                spinmodes::Bending::Chordwise
+                spinmodes_model::Bending::Chordwise
             },
         )
         .unwrap();
         for (row, &gamma) in reference["rows"].as_array().unwrap().iter().zip(&speeds) {
-            let exact = spinmodes::shooting::strong_form_eigenvalues(&p, gamma, 3);
+            let exact = spinmodes_model::shooting::strong_form_eigenvalues(&p, gamma, 3);
             for m in 0..3 {
                 let f = row["frequencies"][m].as_f64().unwrap();
                 let want = exact[m].sqrt();

@@ -9,8 +9,8 @@ use spinmodes::api::json_body::parse_json;
 use spinmodes::api::limits::Limits;
 use spinmodes::api::requests::transient::TransientRequest;
 use spinmodes::api::requests::{StudyRequest, campbell, frequencies, mode_shapes, sweep};
-use spinmodes::cache::ModelCache;
-use spinmodes::work::{Meter, within};
+use spinmodes_model::cache::ModelCache;
+use spinmodes_model::work::{Meter, within};
 // The generated client's transient (.ci/client_check.py) found a count equal to its estimate
 // but above it by round-off; the meter allows `BUDGET_ROUND_OFF` for that.
 
@@ -32,7 +32,7 @@ fn check(name: &str, estimate: f64, counted: f64) {
     );
     assert!(counted > 0.0, "{name}: nothing counted");
     assert!(
-        counted <= estimate * (1.0 + spinmodes::work::BUDGET_ROUND_OFF),
+        counted <= estimate * (1.0 + spinmodes_model::work::BUDGET_ROUND_OFF),
         "{name}: counted {counted:.3e} > estimate {estimate:.3e}"
     );
     // A reference that converges at 41 or 81 nodes skips the finer levels the estimate
@@ -133,7 +133,7 @@ fn the_counted_work_never_exceeds_the_estimate() {
     for (name, body) in corpus() {
         let study = frequencies::study(&request(&body), &limits).unwrap();
         let cache = ModelCache::new(0);
-        let done = counted(|| spinmodes::study::solve(&study, &cache).unwrap());
+        let done = counted(|| spinmodes_model::study::solve(&study, &cache).unwrap());
         check(&format!("frequencies {name}"), study.work(), done);
     }
     for (name, body) in [
@@ -152,21 +152,22 @@ fn the_counted_work_never_exceeds_the_estimate() {
         let c = campbell::study(&request(&body), &limits).unwrap();
         let cache = ModelCache::new(0);
         let done = counted(|| {
-            let solved = spinmodes::study::solve(&c.study, &cache).unwrap();
-            spinmodes::study::campbell::crossings(&c.study, &solved, &cache, &c.orders).unwrap()
+            let solved = spinmodes_model::study::solve(&c.study, &cache).unwrap();
+            spinmodes_model::study::campbell::crossings(&c.study, &solved, &cache, &c.orders)
+                .unwrap()
         });
         check(&format!("campbell {name}"), c.work(), done);
     }
     let body = json!({"speed_ratios": [0, 5, 10], "num_frequencies": 50, "mode_shape_stations": 1001,
                       "methods": [{"method": "pim", "nodes": 101}]});
     let study = mode_shapes::study(&request(&body), &limits).unwrap();
-    let done = counted(|| spinmodes::study::solve(&study, &ModelCache::new(0)).unwrap());
+    let done = counted(|| spinmodes_model::study::solve(&study, &ModelCache::new(0)).unwrap());
     check("mode shapes", study.work(), done);
     let body = json!({"gradient_indices": [0, 0.5, 1, 2, 5, 10], "speed_ratios": [0, 5, 10]});
     let s = sweep::study(&request(&body), &limits).unwrap();
     let done = counted(|| {
         for study in &s.studies {
-            spinmodes::study::solve(study, &ModelCache::new(0)).unwrap();
+            spinmodes_model::study::solve(study, &ModelCache::new(0)).unwrap();
         }
     });
     check("sweep", s.work(), done);
@@ -174,7 +175,7 @@ fn the_counted_work_never_exceeds_the_estimate() {
         let body = json!({"coupling": coupling, "methods": [{"method": "fem", "elements": 40}],
                           "speed_ratios": [0, 5, 10]});
         let study = frequencies::study(&request(&body), &limits).unwrap();
-        let done = counted(|| spinmodes::study::solve(&study, &ModelCache::new(0)).unwrap());
+        let done = counted(|| spinmodes_model::study::solve(&study, &ModelCache::new(0)).unwrap());
         check(coupling, study.work(), done);
     }
     for body in [
@@ -184,7 +185,7 @@ fn the_counted_work_never_exceeds_the_estimate() {
     ] {
         let transient: TransientRequest = parse_json(&serde_json::to_vec(&body).unwrap()).unwrap();
         let t = transient.validate(&limits).unwrap();
-        let done = counted(|| spinmodes::transient::simulate_study(&t).unwrap());
+        let done = counted(|| spinmodes_model::transient::simulate_study(&t).unwrap());
         check(&format!("transient {body}"), t.work(), done);
     }
 }

@@ -28,8 +28,8 @@ use crate::api::negotiate::{Format, negotiate, respond};
 use crate::api::requests::{StudyRequest, frequencies};
 use crate::api::response::FrequencyResponse;
 use crate::api::state::{AppState, CancelOnDrop};
-use crate::cache::ModelCache;
-use crate::work::Meter;
+use spinmodes_model::cache::ModelCache;
+use spinmodes_model::work::Meter;
 
 /// The route.
 pub const PATH: &str = "/v1/batch";
@@ -62,8 +62,8 @@ pub async fn handle(
     let format = negotiate(&headers, &[Format::Ndjson, Format::Csv])?;
     let limits = &state.limits;
     let meter = Meter::new(
-        limits.max_batch_work,
-        Some(Instant::now() + Duration::from_secs_f64(limits.batch_timeout_seconds)),
+        limits.service.max_batch_work,
+        Some(Instant::now() + Duration::from_secs_f64(limits.service.batch_timeout_seconds)),
     );
     let (pieces, answers) = mpsc::channel::<oneshot::Receiver<Bytes>>(PIECES_IN_FLIGHT);
     tokio::spawn(read_lines(
@@ -101,7 +101,7 @@ async fn read_lines(
     format: Format,
 ) {
     let limits = &state.limits;
-    let stall = Duration::from_secs_f64(limits.body_timeout_seconds);
+    let stall = Duration::from_secs_f64(limits.service.body_timeout_seconds);
     let mut data = body.into_data_stream();
     let (mut pending, mut piece): (Vec<u8>, Vec<Line>) = (Vec::new(), Vec::new());
     // The line being read is longer than a request body may be: skip to its end.
@@ -146,7 +146,7 @@ async fn read_lines(
                         pending.extend_from_slice(head);
                         take(&mut piece, number, std::mem::take(&mut pending));
                     }
-                    if number > limits.max_batch_lines {
+                    if number > limits.service.max_batch_lines {
                         piece.pop();
                         piece.push((number, Err(too_many_lines(limits))));
                         last = true;
@@ -160,7 +160,7 @@ async fn read_lines(
                 }
                 if !last && !skipping {
                     pending.extend_from_slice(rest);
-                    if pending.len() > limits.max_body_bytes {
+                    if pending.len() > limits.service.max_body_bytes {
                         pending = Vec::new();
                         skipping = true;
                     }
@@ -187,7 +187,7 @@ fn line_too_long(limits: &Limits) -> ApiError {
         "body-too-large",
         format!(
             "a line is one request body: at most max_body_bytes = {} bytes",
-            limits.max_body_bytes
+            limits.service.max_body_bytes
         ),
     )
 }
@@ -197,7 +197,7 @@ fn too_many_lines(limits: &Limits) -> ApiError {
         "",
         format!(
             "a batch has at most max_batch_lines = {} lines; the rest was not read",
-            limits.max_batch_lines
+            limits.service.max_batch_lines
         ),
     )
 }
@@ -218,7 +218,7 @@ async fn hand_on(
     }
     let (state, meter) = (state.clone(), meter.clone());
     rayon::spawn(move || {
-        let bytes = crate::work::within(&meter, || {
+        let bytes = spinmodes_model::work::within(&meter, || {
             let mut out = Vec::new();
             for (number, line) in lines {
                 let solved = line.and_then(|b| solve_line(&b, &state.cache, &state.limits));

@@ -58,7 +58,7 @@ pub async fn handle(
         .run(campbell.work(), false, move |cache| {
             let study = &campbell.study;
             let (solved, excitation) =
-                crate::study::campbell::diagram(study, cache, &campbell.orders)?;
+                spinmodes_model::study::campbell::diagram(study, cache, &campbell.orders)?;
             record_study(&solved);
             let response = CampbellResponse::new(
                 study,

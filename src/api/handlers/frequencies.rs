@@ -13,8 +13,8 @@ use crate::api::negotiate::{Format, negotiate, respond};
 use crate::api::requests::{StudyRequest, frequencies};
 use crate::api::response::FrequencyResponse;
 use crate::api::state::AppState;
-use crate::cache::ModelCache;
-use crate::study::Study;
+use spinmodes_model::cache::ModelCache;
+use spinmodes_model::study::Study;
 
 /// Frequency tables, one per method.
 pub async fn handle(
@@ -37,7 +37,7 @@ pub async fn handle(
 /// A frequency study solved and answered (a request, or one line of `/v1/batch`), its solve
 /// counted in the metrics.
 pub fn answer(study: &Study, cache: &ModelCache) -> Result<FrequencyResponse, ApiError> {
-    let solved = crate::study::solve(study, cache)?;
+    let solved = spinmodes_model::study::solve(study, cache)?;
     record_study(&solved);
     Ok(FrequencyResponse::new(study, solved))
 }

@@ -25,7 +25,7 @@ pub async fn handle(
     let polynomials = request.polynomials.unwrap_or(false);
     let body = state
         .run(study.work(), false, move |cache| {
-            let solved = crate::study::solve(&study, cache)?;
+            let solved = spinmodes_model::study::solve(&study, cache)?;
             record_study(&solved);
             let response = ModeShapesResponse::new(&study, solved, polynomials);
             match format {

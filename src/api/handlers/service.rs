@@ -20,8 +20,8 @@ use crate::api::requests::{
     DEFAULT_MODE_SHAPE_STATIONS, DEFAULT_NUM_FREQUENCIES, DEFAULT_PLOT_STATIONS,
 };
 use crate::api::state::AppState;
-use crate::material::{PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL};
-use crate::problem::{PAPER_BEAM, PAPER_SPEED_RATIOS};
+use spinmodes_model::material::{PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL};
+use spinmodes_model::problem::{PAPER_BEAM, PAPER_SPEED_RATIOS};
 
 /// The body of `GET /v1/methods`: what a field means when it is absent, and every limit.
 pub fn methods_document(limits: &Limits, cache_capacity_bytes: u64) -> Value {
@@ -30,14 +30,14 @@ pub fn methods_document(limits: &Limits, cache_capacity_bytes: u64) -> Value {
     json!({
         "methods": [
             {"method": "amm", "description": "assumed modes: clamped-free beam modes (Rayleigh-Ritz)",
-             "parameters": {"modes": {"default": DEFAULT_MODES, "minimum": 1, "maximum": limits.max_modes}}},
+             "parameters": {"modes": {"default": DEFAULT_MODES, "minimum": 1, "maximum": limits.model.max_modes}}},
             {"method": "fem", "description": "finite elements: uniform Hermite-cubic elements",
-             "parameters": {"elements": {"default": DEFAULT_ELEMENTS, "minimum": 1, "maximum": limits.max_elements}}},
+             "parameters": {"elements": {"default": DEFAULT_ELEMENTS, "minimum": 1, "maximum": limits.model.max_elements}}},
             {"method": "pim", "description": "point interpolation (meshfree): Hermite PIM on uniform nodes",
              "parameters": {
-                "nodes": {"default": nodes, "minimum": MIN_NODES, "maximum": limits.max_nodes},
-                "support_nodes": {"default": support_nodes, "minimum": MIN_SUPPORT_NODES, "maximum": limits.max_support_nodes},
-                "gauss_points": {"default": gauss_points, "minimum": MIN_GAUSS_POINTS, "maximum": limits.max_gauss_points}}}
+                "nodes": {"default": nodes, "minimum": MIN_NODES, "maximum": limits.model.max_nodes},
+                "support_nodes": {"default": support_nodes, "minimum": MIN_SUPPORT_NODES, "maximum": limits.model.max_support_nodes},
+                "gauss_points": {"default": gauss_points, "minimum": MIN_GAUSS_POINTS, "maximum": limits.model.max_gauss_points}}}
         ],
         "bending": crate::api::requests::BendingInput::NAMES,
         "defaults": {

@@ -27,7 +27,7 @@ pub async fn handle(
         .run(sweep.work(), false, move |cache| {
             let mut points = Vec::with_capacity(sweep.studies.len());
             for (study, &gradient_index) in sweep.studies.iter().zip(&sweep.gradient_indices) {
-                let solved = crate::study::solve(study, cache)?;
+                let solved = spinmodes_model::study::solve(study, cache)?;
                 record_study(&solved);
                 points.push(SweepPoint {
                     gradient_index,

@@ -7,11 +7,11 @@ use crate::api::error::ApiError;
 use crate::api::inputs::profile::{RelativeSectionInput, TaperInput, relative_table};
 use crate::api::inputs::{non_negative, positive, present};
 use crate::api::limits::Limits;
-use crate::material::{BendingAxis, GradedMaterial};
 use crate::objects_only;
-use crate::problem::{Beam, Bending, PAPER_BEAM, Problem, Scaled};
-use crate::profile::Profile;
-use crate::units::TimeScale;
+use spinmodes_model::material::{BendingAxis, GradedMaterial};
+use spinmodes_model::problem::{Beam, Bending, PAPER_BEAM, Problem, Scaled};
+use spinmodes_model::profile::Profile;
+use spinmodes_model::units::TimeScale;
 
 /// The physical beam; missing fields take the paper's values ([`PAPER_BEAM`]).
 #[derive(Debug, Default, Clone, Deserialize)]
@@ -134,30 +134,30 @@ pub(crate) fn check_ranges(
     pointers: [&str; 3],
 ) -> Result<(), ApiError> {
     let [nu, hub, tip] = pointers;
-    if !(limits.min_nu..=limits.max_nu).contains(&problem.nu) {
+    if !(limits.model.min_nu..=limits.model.max_nu).contains(&problem.nu) {
         return Err(ApiError::too_much_work(
             nu,
             format!(
                 "the stiffness-to-mass ratio ν = {:e} is outside the published range {:e} to {:e}",
-                problem.nu, limits.min_nu, limits.max_nu
+                problem.nu, limits.model.min_nu, limits.model.max_nu
             ),
         ));
     }
-    if problem.hub_ratio > limits.max_hub_ratio {
+    if problem.hub_ratio > limits.model.max_hub_ratio {
         return Err(ApiError::too_much_work(
             hub,
             format!(
                 "the hub ratio δ = R/L = {:e} exceeds the published limit {:e}",
-                problem.hub_ratio, limits.max_hub_ratio
+                problem.hub_ratio, limits.model.max_hub_ratio
             ),
         ));
     }
-    if problem.tip_mass_ratio > limits.max_tip_mass_ratio {
+    if problem.tip_mass_ratio > limits.model.max_tip_mass_ratio {
         return Err(ApiError::too_much_work(
             tip,
             format!(
                 "the tip mass ratio μ = {:e} exceeds the published limit {:e}",
-                problem.tip_mass_ratio, limits.max_tip_mass_ratio
+                problem.tip_mass_ratio, limits.model.max_tip_mass_ratio
             ),
         ));
     }
@@ -174,7 +174,7 @@ pub fn scale(
     axis: BendingAxis,
     limits: &Limits,
 ) -> Result<(Problem, TimeScale), ApiError> {
-    use crate::ModelError::InvalidParameter;
+    use spinmodes_model::ModelError::InvalidParameter;
     let scaled = Scaled::about(beam, material, bending, axis).map_err(|e| match e {
         InvalidParameter {
             field: "nu",

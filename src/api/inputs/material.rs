@@ -6,10 +6,10 @@ use serde::Deserialize;
 use crate::api::error::ApiError;
 use crate::api::inputs::{non_negative, positive, present};
 use crate::api::limits::Limits;
-use crate::material::{
+use crate::objects_only;
+use spinmodes_model::material::{
     BendingAxis, Constituent, GradedMaterial, PAPER_CERAMIC, PAPER_GRADIENT_INDEX, PAPER_METAL,
 };
-use crate::objects_only;
 
 /// The graded material; missing fields take the paper's values.
 #[derive(Debug, Default, Clone, Deserialize)]
@@ -98,13 +98,13 @@ impl MaterialInput {
                 .or(m.gradient_index)
                 .unwrap_or(PAPER_GRADIENT_INDEX),
         )?;
-        if n > limits.max_gradient_index {
+        if n > limits.model.max_gradient_index {
             return Err(ApiError::too_much_work(
                 "/material/gradient_index",
                 format!(
                     "must be at most {} (a published limit; the beam is all metal to 0.4 % \
                      there), got {n}",
-                    limits.max_gradient_index
+                    limits.model.max_gradient_index
                 ),
             ));
         }

@@ -6,8 +6,8 @@ use serde::Deserialize;
 use crate::api::error::ApiError;
 use crate::api::inputs::{count, present};
 use crate::api::limits::Limits;
-use crate::basis::Discretization;
 use crate::objects_only;
+use spinmodes_model::basis::Discretization;
 
 /// One discretisation. A flat struct rather than a tagged enum so that a type error inside it
 /// is reported with its full path.
@@ -93,13 +93,13 @@ impl MethodInput {
         if methods.is_empty() {
             return Err(ApiError::invalid("/methods", "must not be empty"));
         }
-        if methods.len() > limits.max_methods {
+        if methods.len() > limits.service.max_methods {
             return Err(ApiError::too_much_work(
                 "/methods",
                 format!(
                     "has {} methods, more than the limit {}",
                     methods.len(),
-                    limits.max_methods
+                    limits.service.max_methods
                 ),
             ));
         }
@@ -143,7 +143,7 @@ impl MethodInput {
                     &at("modes"),
                     self.modes.unwrap_or(DEFAULT_MODES),
                     1,
-                    limits.max_modes,
+                    limits.model.max_modes,
                 )?,
             },
             MethodName::Fem => Discretization::Fem {
@@ -151,7 +151,7 @@ impl MethodInput {
                     &at("elements"),
                     self.elements.unwrap_or(DEFAULT_ELEMENTS),
                     1,
-                    limits.max_elements,
+                    limits.model.max_elements,
                 )?,
             },
             MethodName::Pim => {
@@ -160,13 +160,13 @@ impl MethodInput {
                     &at("nodes"),
                     self.nodes.unwrap_or(nodes),
                     MIN_NODES,
-                    limits.max_nodes,
+                    limits.model.max_nodes,
                 )?;
                 let support_nodes = count(
                     &at("support_nodes"),
                     self.support_nodes.unwrap_or(support),
                     MIN_SUPPORT_NODES,
-                    limits.max_support_nodes,
+                    limits.model.max_support_nodes,
                 )?;
                 if support_nodes > nodes {
                     return Err(ApiError::invalid(
@@ -180,7 +180,7 @@ impl MethodInput {
                     &at("gauss_points"),
                     self.gauss_points.unwrap_or(gauss),
                     MIN_GAUSS_POINTS,
-                    limits.max_gauss_points,
+                    limits.model.max_gauss_points,
                 )?;
                 // g Gauss points integrate degree 2g - 1 exactly: with g ≥ n_s the degree
                 // 2 n_s - 1 interpolants are. Fewer under-integrate the matrices and the upper

@@ -7,8 +7,8 @@ use crate::api::error::ApiError;
 use crate::api::inputs::{positive, present};
 use crate::api::limits::Limits;
 use crate::objects_only;
-use crate::problem::Bending;
-use crate::profile::Profile;
+use spinmodes_model::problem::Bending;
+use spinmodes_model::profile::Profile;
 
 /// A taper ratio not given: the uniform beam's.
 pub const DEFAULT_TAPER_RATIO: f64 = 1.0;
@@ -63,7 +63,7 @@ objects_only!(TaperInput, SectionInput, RelativeSectionInput);
 impl TaperInput {
     /// The taper at `at` (`/beam/taper`, `/dimensionless/taper`).
     pub fn validate(&self, at: &str, limits: &Limits) -> Result<Profile, ApiError> {
-        let most = limits.max_taper_ratio;
+        let most = limits.model.max_taper_ratio;
         let ratio = |field: &str, value: Option<f64>| -> Result<f64, ApiError> {
             let pointer = format!("{at}/{field}");
             let r = positive(&pointer, value.unwrap_or(DEFAULT_TAPER_RATIO))?;
@@ -124,10 +124,13 @@ fn check_stations(stations: &[f64], at: &str, most: usize) -> Result<(), ApiErro
 
 /// A table's length within the limit, checked before its entries are.
 fn check_count(count: usize, at: &str, limits: &Limits) -> Result<(), ApiError> {
-    if count > limits.max_sections {
+    if count > limits.model.max_sections {
         return Err(ApiError::too_much_work(
             at,
-            format!("at most {} stations, got {count}", limits.max_sections),
+            format!(
+                "at most {} stations, got {count}",
+                limits.model.max_sections
+            ),
         ));
     }
     Ok(())
@@ -169,7 +172,7 @@ pub fn physical_table(
             Bending::Flapwise => flap,
         });
     }
-    check_stations(&columns.0, "/sections", limits.max_sections)?;
+    check_stations(&columns.0, "/sections", limits.model.max_sections)?;
     let (m0, e0) = (columns.1[0], columns.2[0]);
     let profile = Profile::table(columns.0, columns.1, columns.2)
         .map_err(|e| ApiError::from_model(e, "/sections"))?;
@@ -196,6 +199,6 @@ pub fn relative_table(
         columns.1.push(required(field("mass"), s.mass)?);
         columns.2.push(required(field("stiffness"), s.stiffness)?);
     }
-    check_stations(&columns.0, at, limits.max_sections)?;
+    check_stations(&columns.0, at, limits.model.max_sections)?;
     Profile::table(columns.0, columns.1, columns.2).map_err(|e| ApiError::from_model(e, at))
 }

@@ -5,7 +5,7 @@
 use crate::api::error::ApiError;
 use crate::api::inputs::{RangeInput, non_negative};
 use crate::api::limits::Limits;
-use crate::units::{Speed, SpeedUnit, TimeScale};
+use spinmodes_model::units::{Speed, SpeedUnit, TimeScale};
 
 /// The speed fields of a request body.
 #[derive(Debug, Clone, Copy, Default)]
@@ -57,7 +57,7 @@ impl SpeedsInput<'_> {
             if let Some(r) = range {
                 given.push((
                     name,
-                    r.values(&format!("/{name}"), limits.max_speeds)?,
+                    r.values(&format!("/{name}"), limits.service.max_speeds)?,
                     unit,
                 ));
             }
@@ -80,13 +80,13 @@ impl SpeedsInput<'_> {
         if values.is_empty() {
             return Err(ApiError::invalid(pointer, "must not be empty"));
         }
-        if values.len() > limits.max_speeds {
+        if values.len() > limits.service.max_speeds {
             return Err(ApiError::too_much_work(
                 pointer,
                 format!(
                     "has {} speeds, more than the limit {}",
                     values.len(),
-                    limits.max_speeds
+                    limits.service.max_speeds
                 ),
             ));
         }
@@ -108,12 +108,12 @@ impl SpeedsInput<'_> {
                 let item = format!("{pointer}/{i}");
                 let given = non_negative(&item, v)?;
                 let speed_ratio = t.speed_ratio_from(unit, given);
-                if !speed_ratio.is_finite() || speed_ratio > limits.max_speed_ratio {
+                if !speed_ratio.is_finite() || speed_ratio > limits.model.max_speed_ratio {
                     return Err(ApiError::too_much_work(
                         item,
                         format!(
                             "the speed ratio γ = Ω T = {speed_ratio:.6e} exceeds the limit {}",
-                            limits.max_speed_ratio
+                            limits.model.max_speed_ratio
                         ),
                     ));
                 }

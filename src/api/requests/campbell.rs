@@ -5,7 +5,7 @@ use crate::api::error::ApiError;
 use crate::api::inputs::{RangeInput, positive};
 use crate::api::limits::Limits;
 use crate::api::requests::{Axes, Rules, StudyRequest};
-use crate::study::Study;
+use spinmodes_model::study::Study;
 
 /// The default speed range of a Campbell diagram, `γ` from 0 to 20 in 41 steps.
 pub const DEFAULT_SPEED_RANGE: RangeInput = RangeInput {
@@ -13,9 +13,6 @@ pub const DEFAULT_SPEED_RANGE: RangeInput = RangeInput {
     to: 20.0,
     steps: 41,
 };
-
-/// Largest excitation order.
-pub const MAX_EXCITATION_ORDER: f64 = 1000.0;
 
 fn default_speeds() -> Vec<f64> {
     // The default range is within every limit; its values cannot fail.
@@ -49,15 +46,16 @@ pub struct CampbellStudy {
     /// The axes.
     pub axes: Axes,
     /// Whether the answer carries the mode shapes (asked for), or the study samples them only
-    /// to track the modes ([`crate::study::tracking::TRACKING_STATIONS`]).
+    /// to track the modes ([`spinmodes_model::study::tracking::TRACKING_STATIONS`]).
     pub shapes_in_answer: bool,
 }
 
 impl CampbellStudy {
     /// Work: the frequency tables and the crossing search's bound
-    /// ([`crate::study::campbell::crossing_work`], enforced while it runs).
+    /// ([`spinmodes_model::study::campbell::crossing_work`], enforced while it runs).
     pub fn work(&self) -> f64 {
-        self.study.work() + crate::study::campbell::crossing_work(&self.study, &self.orders)
+        self.study.work()
+            + spinmodes_model::study::campbell::crossing_work(&self.study, &self.orders)
     }
 }
 
@@ -76,13 +74,13 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
             ),
         ));
     }
-    if study.coupling == crate::coupled::Coupling::Bending && !shapes_in_answer {
+    if study.coupling == spinmodes_model::coupled::Coupling::Bending && !shapes_in_answer {
         // Bending modes are tracked by their shapes (coupled ones by their vectors), sampled
         // at up to TRACKING_STATIONS stations within the mode-shape values' limit, and at no
         // fewer than 4 per mode (fewer cannot tell the highest modes apart).
         let per_station =
             study.planes() * study.speeds.len() * study.methods.len() * study.num_frequencies;
-        let fits = limits.max_mode_shape_values / per_station.max(1);
+        let fits = limits.service.max_mode_shape_values / per_station.max(1);
         if fits < needed {
             return Err(ApiError::too_much_work(
                 "/num_frequencies",
@@ -91,28 +89,29 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
                      planes × speeds × methods × modes × stations = {} exceeds the mode-shape \
                      values' limit {}; use fewer speeds, methods or modes",
                     per_station * needed,
-                    limits.max_mode_shape_values
+                    limits.service.max_mode_shape_values
                 ),
             ));
         }
-        study.mode_shape_stations = fits.min(crate::study::tracking::TRACKING_STATIONS);
+        study.mode_shape_stations = fits.min(spinmodes_model::study::tracking::TRACKING_STATIONS);
     }
     let orders = request.excitation_orders.clone().unwrap_or_default();
-    if orders.len() > limits.max_excitation_orders {
+    if orders.len() > limits.service.max_excitation_orders {
         return Err(ApiError::too_much_work(
             "/excitation_orders",
             format!(
                 "at most {} orders, {} given",
-                limits.max_excitation_orders,
+                limits.service.max_excitation_orders,
                 orders.len()
             ),
         ));
     }
     for (i, &o) in orders.iter().enumerate() {
-        if positive(&format!("/excitation_orders/{i}"), o)? > MAX_EXCITATION_ORDER {
+        let max = limits.service.max_excitation_order;
+        if positive(&format!("/excitation_orders/{i}"), o)? > max {
             return Err(ApiError::invalid(
                 format!("/excitation_orders/{i}"),
-                format!("must be at most {MAX_EXCITATION_ORDER}"),
+                format!("must be at most max_excitation_order = {max}"),
             ));
         }
     }
@@ -123,16 +122,16 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<CampbellStudy, A
         axes,
         shapes_in_answer,
     };
-    if campbell.work() > limits.max_work {
+    if campbell.work() > limits.service.max_work {
         return Err(ApiError::too_much_work(
             "/excitation_orders",
             format!(
                 "the diagram's work, its tables plus up to {} single-speed solves per crossing \
                  (one crossing per order, method and mode) = {:.3e}, exceeds the limit {:.3e}: \
                  use fewer orders, modes or coarser methods",
-                crate::study::campbell::MAX_BISECTION_STEPS,
+                spinmodes_model::study::campbell::MAX_BISECTION_STEPS,
                 campbell.work(),
-                limits.max_work
+                limits.service.max_work
             ),
         ));
     }

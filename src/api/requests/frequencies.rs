@@ -4,7 +4,7 @@
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
 use crate::api::requests::{Rules, StudyRequest, paper_speeds};
-use crate::study::Study;
+use spinmodes_model::study::Study;
 
 /// What `/v1/frequencies` takes.
 pub const RULES: Rules = Rules {

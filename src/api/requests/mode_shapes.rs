@@ -4,7 +4,7 @@
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
 use crate::api::requests::{Rules, StudyRequest, paper_speeds};
-use crate::study::Study;
+use spinmodes_model::study::Study;
 
 /// What `/v1/mode-shapes` takes (no `axes`: the abscissa is `β` and the ordinate `w/w(L)`).
 pub const RULES: Rules = Rules {
@@ -18,12 +18,12 @@ pub const RULES: Rules = Rules {
 /// The study of a `/v1/mode-shapes` body.
 pub fn study(request: &StudyRequest, limits: &Limits) -> Result<Study, ApiError> {
     let study = request.study(&RULES, limits, None)?;
-    if study.speeds.len() > limits.max_mode_shape_speeds {
+    if study.speeds.len() > limits.service.max_mode_shape_speeds {
         return Err(ApiError::too_much_work(
             "/speed_ratios",
             format!(
                 "mode shapes are drawn for at most {} speeds, {} given",
-                limits.max_mode_shape_speeds,
+                limits.service.max_mode_shape_speeds,
                 study.speeds.len()
             ),
         ));

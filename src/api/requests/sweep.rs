@@ -4,7 +4,7 @@
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
 use crate::api::requests::{Axes, Rules, StudyRequest, paper_speeds};
-use crate::study::Study;
+use spinmodes_model::study::Study;
 
 /// Default gradient indices of a sweep (the paper's Fig. 5 range).
 pub const DEFAULT_GRADIENT_INDICES: [f64; 6] = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0];
@@ -67,17 +67,17 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<SweepStudy, ApiE
         }
         (Some(list), None) => (list.clone(), "/gradient_indices"),
         (None, Some(range)) => (
-            range.values("/gradient_index_range", limits.max_gradient_indices)?,
+            range.values("/gradient_index_range", limits.service.max_gradient_indices)?,
             "/gradient_index_range",
         ),
         (None, None) => (DEFAULT_GRADIENT_INDICES.to_vec(), "/gradient_indices"),
     };
-    if indices.is_empty() || indices.len() > limits.max_gradient_indices {
+    if indices.is_empty() || indices.len() > limits.service.max_gradient_indices {
         return Err(ApiError::too_much_work(
             pointer,
             format!(
                 "must hold 1 to {} gradient indices, got {}",
-                limits.max_gradient_indices,
+                limits.service.max_gradient_indices,
                 indices.len()
             ),
         ));
@@ -101,13 +101,13 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<SweepStudy, ApiE
         studies,
         axes,
     };
-    if sweep.work() > limits.max_work {
+    if sweep.work() > limits.service.max_work {
         return Err(ApiError::too_much_work(
             pointer,
             format!(
                 "the sweep's work {:.3e} exceeds the limit {:.3e}",
                 sweep.work(),
-                limits.max_work
+                limits.service.max_work
             ),
         ));
     }

@@ -9,9 +9,9 @@ use crate::api::inputs::material::MaterialInput;
 use crate::api::inputs::methods::MethodInput;
 use crate::api::inputs::{positive, present};
 use crate::api::limits::Limits;
-use crate::material::BendingAxis;
 use crate::objects_only;
-use crate::transient::{Model, SpinUp, TransientStudy};
+use spinmodes_model::material::BendingAxis;
+use spinmodes_model::transient::{Model, SpinUp, TransientStudy};
 
 /// Default samples per history.
 pub const DEFAULT_SAMPLES: usize = 401;
@@ -105,7 +105,7 @@ impl TransientRequest {
         crate::api::inputs::beam::scale(
             &beam,
             &material,
-            crate::problem::Bending::Chordwise,
+            spinmodes_model::problem::Bending::Chordwise,
             BendingAxis::MidPlane,
             limits,
         )?;
@@ -117,13 +117,13 @@ impl TransientRequest {
         }
         let methods = MethodInput::validate_all(self.methods.as_deref(), limits)?;
         for (i, m) in methods.iter().enumerate() {
-            if m.dofs() > limits.max_transient_dofs {
+            if m.dofs() > limits.model.max_transient_dofs {
                 return Err(ApiError::too_much_work(
                     format!("/methods/{i}"),
                     format!(
                         "the transient takes at most {} transverse DOFs per method, this one \
                          has {}",
-                        limits.max_transient_dofs,
+                        limits.model.max_transient_dofs,
                         m.dofs()
                     ),
                 ));
@@ -135,17 +135,17 @@ impl TransientRequest {
             final_speed: positive_at_most(
                 "/spin_up/final_speed",
                 input.final_speed.unwrap_or(d.final_speed),
-                limits.max_final_speed,
+                limits.model.max_final_speed,
             )?,
             ramp_time: positive_at_most(
                 "/spin_up/ramp_time",
                 input.ramp_time.unwrap_or(d.ramp_time),
-                limits.max_duration,
+                limits.model.max_duration,
             )?,
             duration: positive_at_most(
                 "/spin_up/duration",
                 input.duration.unwrap_or(d.duration),
-                limits.max_duration,
+                limits.model.max_duration,
             )?,
         };
         let models_in = self
@@ -175,17 +175,23 @@ impl TransientRequest {
                 format!("must be at least 2, got {samples}"),
             ));
         }
-        if samples > limits.max_samples {
+        if samples > limits.model.max_samples {
             return Err(ApiError::too_much_work(
                 "/samples",
-                format!("must be at most {}, got {samples}", limits.max_samples),
+                format!(
+                    "must be at most {}, got {samples}",
+                    limits.model.max_samples
+                ),
             ));
         }
         let max_step = self.max_step.unwrap_or(DEFAULT_MAX_STEP);
-        if !(max_step.is_finite() && max_step >= limits.min_step) {
+        if !(max_step.is_finite() && max_step >= limits.model.min_step) {
             return Err(ApiError::invalid(
                 "/max_step",
-                format!("must be at least {} s, got {max_step}", limits.min_step),
+                format!(
+                    "must be at least {} s, got {max_step}",
+                    limits.model.min_step
+                ),
             ));
         }
         let study = TransientStudy {
@@ -198,18 +204,18 @@ impl TransientRequest {
             max_step,
             profile: std::sync::Arc::new(BeamInput::profile(self.beam.as_ref(), limits)?),
         };
-        if study.steps() > limits.max_steps as f64 {
+        if study.steps() > limits.model.max_steps as f64 {
             return Err(ApiError::too_much_work(
                 "/max_step",
                 format!(
                     "{:.0} steps per history exceed the limit {}: use a larger max_step or a \
                      shorter duration",
                     study.steps(),
-                    limits.max_steps
+                    limits.model.max_steps
                 ),
             ));
         }
-        if study.work() > limits.max_work {
+        if study.work() > limits.service.max_work {
             return Err(ApiError::too_much_work(
                 "/methods",
                 format!(
@@ -217,7 +223,7 @@ impl TransientRequest {
                      DOFs = {:.3e}, exceeds the limit {:.3e}: use a larger max_step, a shorter \
                      duration or coarser methods",
                     study.work(),
-                    limits.max_work
+                    limits.service.max_work
                 ),
             ));
         }

@@ -1,11 +1,11 @@
 //! The answer of `POST /v1/transient`: one history per method and model, simulated by
-//! [`crate::transient::simulate`] on the coupled system of `docs/model.md` §9.
+//! [`spinmodes_model::transient::simulate`] on the coupled system of `docs/model.md` §9.
 
 use serde::Serialize;
 
 use crate::api::error::ApiError;
 use crate::api::response::discretization_json;
-use crate::transient::{TransientStudy, simulate_study};
+use spinmodes_model::transient::{TransientStudy, simulate_study};
 
 /// One history in the answer.
 #[derive(Debug, Clone, Serialize)]
@@ -74,7 +74,7 @@ pub fn solve(study: &TransientStudy) -> Result<TransientResponse, ApiError> {
             }
         })
         .collect();
-    let first = crate::transient::first_chordwise_frequency_at_rest(
+    let first = spinmodes_model::transient::first_chordwise_frequency_at_rest(
         &study.beam,
         &study.material,
         &study.profile,
@@ -90,7 +90,7 @@ pub fn solve(study: &TransientStudy) -> Result<TransientResponse, ApiError> {
             "max_step": study.max_step,
             "first_chordwise_frequency_at_rest": first,
             "integrator": "generalized-alpha",
-            "rho_infinity": crate::transient::RHO_INFINITY,
+            "rho_infinity": spinmodes_model::transient::RHO_INFINITY,
         }),
         units: serde_json::json!({
             "time": "s", "tip_axial": "m", "tip_transverse": "m",

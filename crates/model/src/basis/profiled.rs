@@ -1,0 +1,68 @@
+//! A basis integrated for a section profile (`docs/model.md` §10): the inner basis's shape
+//! functions on its cells broken at a table's stations, with one more Gauss point per cell for
+//! a taper's higher-degree integrands.
+
+use std::sync::Arc;
+
+use crate::basis::{Basis, Discretization, ShapeValues};
+use crate::profile::Profile;
+use crate::quadrature::{QuadraturePoint, composite};
+
+/// A basis with a profile: the inner basis's shape functions, integrated on its cells broken
+/// at the profile's stations with [`Profile::extra_points`] more Gauss points per cell.
+pub struct Profiled {
+    inner: Box<dyn Basis>,
+    profile: Arc<Profile>,
+    points: Vec<QuadraturePoint>,
+}
+
+impl Profiled {
+    /// `inner` (built from `discretization`) integrated for `profile`.
+    pub fn new(
+        inner: Box<dyn Basis>,
+        discretization: &Discretization,
+        profile: Arc<Profile>,
+    ) -> Self {
+        let per_cell = discretization.points_per_cell();
+        // The inner rule is composite Gauss, `per_cell` points a cell: its cells' edges are
+        // the running sums of their weights.
+        let mut edges = vec![0.0];
+        for cell in inner.integration_points().chunks(per_cell) {
+            let length: f64 = cell.iter().map(|p| p.weight).sum();
+            edges.push(edges[edges.len() - 1] + length);
+        }
+        let last = edges.len() - 1;
+        edges[last] = 1.0;
+        edges.extend_from_slice(profile.breaks());
+        edges.sort_by(f64::total_cmp);
+        edges.dedup_by(|a, b| (*a - *b).abs() <= 1e-12);
+        let points = composite(&edges, per_cell + profile.extra_points());
+        Self {
+            inner,
+            profile,
+            points,
+        }
+    }
+}
+
+impl Basis for Profiled {
+    fn dofs(&self) -> usize {
+        self.inner.dofs()
+    }
+
+    fn integration_points(&self) -> &[QuadraturePoint] {
+        &self.points
+    }
+
+    fn evaluate(&self, beta: f64, out: &mut ShapeValues) {
+        self.inner.evaluate(beta, out);
+    }
+
+    fn discretization(&self) -> Discretization {
+        self.inner.discretization()
+    }
+
+    fn profile(&self) -> &Profile {
+        &self.profile
+    }
+}

@@ -1,0 +1,178 @@
+//! The dimensionless modal problem of `docs/model.md` sections 2 and 5: the groups `ν`, `δ`, `μ`
+//! and the bending plane, and their derivation from a physical beam and material.
+
+use crate::error::{ModelError, require_non_negative, require_positive};
+use crate::material::{BendingAxis, GradedMaterial};
+use crate::profile::Profile;
+
+/// The plane of bending, which sets the softening factor `s` of `docs/model.md` §2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Bending {
+    /// In the plane of rotation (the paper's case): `s = 1`, centrifugal softening `-γ² M̄`.
+    Chordwise,
+    /// Out of the plane of rotation: `s = 0`.
+    Flapwise,
+}
+
+impl Bending {
+    /// The softening factor `s` (1 chordwise, 0 flapwise).
+    pub fn softening(self) -> f64 {
+        match self {
+            Bending::Chordwise => 1.0,
+            Bending::Flapwise => 0.0,
+        }
+    }
+
+    /// The name used in the API (`"chordwise"`, `"flapwise"`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Bending::Chordwise => "chordwise",
+            Bending::Flapwise => "flapwise",
+        }
+    }
+}
+
+/// The dimensionless eigenproblem's parameters:
+/// `[ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ - s M̄_μ)] q = λ M̄_μ q` (`docs/model.md` §2, §5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Problem {
+    /// Stiffness-to-mass ratio `ν > 0`.
+    pub nu: f64,
+    /// Hub radius ratio `δ = R/L ≥ 0`.
+    pub hub_ratio: f64,
+    /// Tip mass ratio `μ = m_tip/(ρ̄ b h L) ≥ 0`.
+    pub tip_mass_ratio: f64,
+    /// Bending plane (`s`).
+    pub bending: Bending,
+}
+
+impl Problem {
+    /// A validated problem: `ν` positive, `δ` and `μ` non-negative, all finite.
+    pub fn new(
+        nu: f64,
+        hub_ratio: f64,
+        tip_mass_ratio: f64,
+        bending: Bending,
+    ) -> Result<Self, ModelError> {
+        require_positive("nu", nu)?;
+        require_non_negative("hub_ratio", hub_ratio)?;
+        require_non_negative("tip_mass_ratio", tip_mass_ratio)?;
+        Ok(Self {
+            nu,
+            hub_ratio,
+            tip_mass_ratio,
+            bending,
+        })
+    }
+
+    /// The centrifugal stiffening coefficient `c(β) = δ(1 - β) + (1 - β²)/2 + μ(δ + 1)` of
+    /// `docs/model.md` §7–8 (the tension at `β` per `γ²`), non-negative on `[0, 1]`.
+    pub fn tension(&self, beta: f64) -> f64 {
+        self.tension_on(&Profile::Uniform, beta)
+    }
+
+    /// The centrifugal tension per `γ²` on a profile (`docs/model.md` §10):
+    /// `c(β) = δ ∫_β¹ m dξ + ∫_β¹ m ξ dξ + μ(δ + 1)`.
+    pub fn tension_on(&self, profile: &Profile, beta: f64) -> f64 {
+        self.tension_from(profile.tension_integrals(beta))
+    }
+
+    /// `c = δ H + S + μ(δ + 1)` from the tension integrals `(H, S)` of
+    /// [`Profile::tension_integrals`].
+    pub fn tension_from(&self, (hub, spin): (f64, f64)) -> f64 {
+        self.hub_ratio * hub + spin + self.tip_mass_ratio * (self.hub_ratio + 1.0)
+    }
+}
+
+/// A physical cantilever on a hub, SI units (`docs/model.md` §1, §5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Beam {
+    /// Length `L` (m).
+    pub length: f64,
+    /// Width `b` (m).
+    pub width: f64,
+    /// Thickness `h` (m), the grading direction.
+    pub thickness: f64,
+    /// Hub radius `R` (m).
+    pub hub_radius: f64,
+    /// Tip mass `m_tip` (kg).
+    pub tip_mass: f64,
+}
+
+/// The paper's speed ratios, Table 1 (`docs/model.md` §4).
+pub const PAPER_SPEED_RATIOS: [f64; 7] = [1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 20.0];
+
+/// The paper's beam: `L = 5 m`, `b = h = 0.02 m`, no hub, no tip mass (paper section 3.1).
+pub const PAPER_BEAM: Beam = Beam {
+    length: 5.0,
+    width: 0.02,
+    thickness: 0.02,
+    hub_radius: 0.0,
+    tip_mass: 0.0,
+};
+
+impl Beam {
+    /// Checks sizes positive, hub radius and tip mass non-negative, all finite.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        require_positive("length", self.length)?;
+        require_positive("width", self.width)?;
+        require_positive("thickness", self.thickness)?;
+        require_non_negative("hub_radius", self.hub_radius)?;
+        require_non_negative("tip_mass", self.tip_mass)?;
+        Ok(())
+    }
+
+    /// Mass per unit length `ρ̄ b h` (kg/m).
+    pub fn mass_per_length(&self, material: &GradedMaterial) -> f64 {
+        material.section(self.thickness).mean_density * self.width * self.thickness
+    }
+}
+
+/// A physical beam reduced to its dimensionless problem, with the time scale that maps back.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scaled {
+    /// The dimensionless problem.
+    pub problem: Problem,
+    /// `T = sqrt(12 ρ_t L⁴/(E_t h²))` (s): `γ = Ω T`, `ω = ω̄ / T`.
+    pub time_scale: f64,
+}
+
+impl Scaled {
+    /// Reduces a beam and material to `ν`, `δ = R/L`, `μ = m_tip/(ρ̄ b h L)` and `T`
+    /// (`docs/model.md` §2, §5).
+    pub fn from_physical(
+        beam: &Beam,
+        material: &GradedMaterial,
+        bending: Bending,
+    ) -> Result<Self, ModelError> {
+        Self::about(beam, material, bending, BendingAxis::MidPlane)
+    }
+
+    /// [`Scaled::from_physical`] for bending about `axis` (`docs/model.md` §10: the neutral
+    /// axis lowers `ν` by `(E_3 - E_2²/E_1)/E_3`; `T` stays the all-metal beam's).
+    pub fn about(
+        beam: &Beam,
+        material: &GradedMaterial,
+        bending: Bending,
+        axis: BendingAxis,
+    ) -> Result<Self, ModelError> {
+        beam.validate()?;
+        let nu = material.nu_about(axis);
+        let hub_ratio = beam.hub_radius / beam.length;
+        let tip_mass_ratio = beam.tip_mass / (beam.mass_per_length(material) * beam.length);
+        let problem = Problem::new(nu, hub_ratio, tip_mass_ratio, bending)?;
+        let time_scale = material.time_scale(beam.length, beam.thickness);
+        if !(time_scale.is_finite() && time_scale > 0.0) {
+            return Err(ModelError::invalid(
+                "time_scale",
+                format!(
+                    "T = sqrt(12 ρ_t L⁴/(E_t h²)) = {time_scale} is not a positive finite number"
+                ),
+            ));
+        }
+        Ok(Self {
+            problem,
+            time_scale,
+        })
+    }
+}

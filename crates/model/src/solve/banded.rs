@@ -1,0 +1,519 @@
+//! The banded, factored solver for fine FEM and PIM meshes (`docs/model.md` §7).
+//!
+//! The flapwise stiffness is never formed. At each speed the factor `F` of `docs/model.md` §7 (rows
+//! `sqrt(w ν) Ψ''(β)` and `sqrt(w γ² c(β)) Ψ'(β)` per integration point) is reduced to its
+//! banded triangular factor `R` (`FᵀF = RᵀR`) by Givens rotations, row by row; the mass is
+//! factored once, `M̄_μ = L Lᵀ`, in band form. The lowest modes are the largest eigenvalues
+//! `θ = 1/λ` of the symmetric operator `Lᵀ R⁻¹ R⁻ᵀ L` (shift-invert at zero shift), found by a
+//! Lanczos iteration with full re-orthogonalisation. Each Ritz vector is then mapped back,
+//! `q = L⁻ᵀ y`, and its eigenvalue taken as the Rayleigh quotient evaluated from the factor
+//! itself, `λ = ‖F q‖² / qᵀ M̄_μ q`, which is accurate to the square of the vector's error and
+//! never passes through `cond(K̄)`. Finally an inertia (Sturm) count of `RᵀR − σ M̄_μ` with `σ`
+//! between the last returned eigenvalue and the next confirms that no mode was missed.
+//!
+//! Every step costs `O(n b²)` or `O(n m)` for `n` DOFs, half-bandwidth `b` and `m` Lanczos
+//! steps: time linear in the mesh size, memory `O(n (b + m))`, no dense `n × n` matrix.
+//! This needs `c(β) ≥ 0`, true for every non-negative hub radius and tip mass.
+//!
+//! Three layers, three files: the system (this file: the tabulated basis, the factor rows,
+//! the modes and their work), the band kernels (`banded/band.rs`: storage, Cholesky, the Givens row
+//! merge, triangular solves, the Sturm count) and the Lanczos iteration (`banded/lanczos.rs`).
+
+mod band;
+mod lanczos;
+
+pub(crate) use band::sturm_count;
+use band::{
+    Merge, add_outer, band_cholesky, band_quadratic, factor_cost, lower_multiply,
+    lower_transpose_multiply_in_place, lower_transpose_solve, up, upper_solve,
+    upper_transpose_solve,
+};
+pub use lanczos::{LANCZOS_ATTEMPTS, LANCZOS_TOLERANCE, lanczos_steps};
+use lanczos::{Ritz, dot, lanczos, pseudo_random, step_cost};
+
+use super::{Mode, ShapeSampler, SolveOptions, SpeedSolution, check_request};
+use crate::basis::{Basis, ShapeValues};
+use crate::error::ModelError;
+use crate::problem::Problem;
+
+/// Slopes and curvatures at every integration point (the rows of `F`), each on a window of
+/// `width` consecutive DOFs starting at `first[p]` (zero-padded), so that rows are dense short
+/// slices. (Values enter only `M̄_μ`, assembled once in [`BandedSystem::new`].)
+#[derive(Debug, Clone)]
+struct PointTable {
+    width: usize,
+    first: Vec<usize>,
+    weight: Vec<f64>,
+    beta: Vec<f64>,
+    /// `e(β)` of the profile (`docs/model.md` §10; 1 for the uniform beam).
+    stiffness: Vec<f64>,
+    /// The profile's tension integrals `(∫_β¹ m, ∫_β¹ m ξ)` at each point.
+    tension: Vec<(f64, f64)>,
+    slope: Vec<f64>,
+    curvature: Vec<f64>,
+}
+
+/// A window of one evaluation: first DOF and the three rows of `width` values.
+struct Window {
+    first: usize,
+    value: Vec<f64>,
+    slope: Vec<f64>,
+    curvature: Vec<f64>,
+}
+
+fn window(s: &ShapeValues, width: usize) -> Window {
+    let first = s.dofs.iter().copied().min().unwrap_or(0);
+    let mut w = Window {
+        first,
+        value: vec![0.0; width],
+        slope: vec![0.0; width],
+        curvature: vec![0.0; width],
+    };
+    for (a, &dof) in s.dofs.iter().enumerate() {
+        w.value[dof - first] += s.value[a];
+        w.slope[dof - first] += s.slope[a];
+        w.curvature[dof - first] += s.curvature[a];
+    }
+    w
+}
+
+/// The number of consecutive DOFs any one point (or the tip) touches: `b + 1` for
+/// half-bandwidth `b` of `M̄`, `K̄` and `R`.
+pub fn band_width(basis: &dyn Basis) -> usize {
+    let mut s = ShapeValues::default();
+    let mut width = 1;
+    let betas = basis
+        .integration_points()
+        .iter()
+        .map(|p| p.beta)
+        .chain(std::iter::once(1.0));
+    for beta in betas {
+        basis.evaluate(beta, &mut s);
+        if let (Some(lo), Some(hi)) = (s.dofs.iter().min(), s.dofs.iter().max()) {
+            width = width.max(hi - lo + 1);
+        }
+    }
+    width
+}
+
+/// A discretisation prepared for the banded path: its shape functions at the integration
+/// points, the band of `M̄_μ` and its band Cholesky factor, for one tip mass ratio.
+#[derive(Debug, Clone)]
+pub struct BandedSystem {
+    n: usize,
+    /// Half-bandwidth `b`.
+    b: usize,
+    tip_mass_ratio: f64,
+    points: PointTable,
+    /// `M̄_μ`, lower band, row-major: `(i, j)` for `i - b ≤ j ≤ i` at `i (b + 1) + b + j - i`.
+    mass: Vec<f64>,
+    /// `L` with `M̄_μ = L Lᵀ`, same storage.
+    lower: Vec<f64>,
+    /// `R_K` with `K̄ = R_Kᵀ R_K`: the bending rows `sqrt(w) Ψ''` factored once.
+    bending_factor: Vec<f64>,
+    /// `e = Ψ(1)` on its window: the tip deflection row (`docs/model.md` §5).
+    tip_first: usize,
+    tip_value: Vec<f64>,
+}
+
+impl BandedSystem {
+    /// Tabulates the basis at its integration points and factors the banded `M̄_μ`.
+    pub fn new(basis: &dyn Basis, tip_mass_ratio: f64) -> Result<Self, ModelError> {
+        if !(tip_mass_ratio.is_finite() && tip_mass_ratio >= 0.0) {
+            return Err(ModelError::invalid(
+                "tip_mass_ratio",
+                format!("must be finite and non-negative, got {tip_mass_ratio}"),
+            ));
+        }
+        let n = basis.dofs();
+        let width = band_width(basis);
+        let b = width - 1;
+        let quadrature = basis.integration_points();
+        let profile = basis.profile();
+        let mut points = PointTable {
+            width,
+            first: Vec::with_capacity(quadrature.len()),
+            weight: Vec::with_capacity(quadrature.len()),
+            beta: Vec::with_capacity(quadrature.len()),
+            stiffness: Vec::with_capacity(quadrature.len()),
+            tension: Vec::with_capacity(quadrature.len()),
+            slope: Vec::with_capacity(quadrature.len() * width),
+            curvature: Vec::with_capacity(quadrature.len() * width),
+        };
+        let mut s = ShapeValues::default();
+        let mut mass = vec![0.0; n * width];
+        for point in quadrature {
+            basis.evaluate(point.beta, &mut s);
+            let w = window(&s, width);
+            points.first.push(w.first);
+            points.weight.push(point.weight);
+            points.beta.push(point.beta);
+            points.stiffness.push(profile.stiffness(point.beta));
+            points.tension.push(profile.tension_integrals(point.beta));
+            let m = profile.mass(point.beta);
+            add_outer(&mut mass, n, b, w.first, &w.value, point.weight * m);
+            points.slope.extend_from_slice(&w.slope);
+            points.curvature.extend_from_slice(&w.curvature);
+        }
+        basis.evaluate(1.0, &mut s);
+        let tip = window(&s, width);
+        add_outer(&mut mass, n, b, tip.first, &tip.value, tip_mass_ratio);
+        let lower = band_cholesky(&mass, n, b)?;
+        let mut system = Self {
+            n,
+            b,
+            tip_mass_ratio,
+            points,
+            mass,
+            lower,
+            bending_factor: Vec::new(),
+            tip_first: tip.first,
+            tip_value: tip.value,
+        };
+        let stiffness = system.points.stiffness.clone();
+        system.bending_factor = system.factor_rows(|q| stiffness[q], &system.points.curvature);
+        Ok(system)
+    }
+
+    /// Number of DOFs.
+    pub fn dofs(&self) -> usize {
+        self.n
+    }
+
+    /// The tip mass ratio `μ` this system was prepared for.
+    pub fn tip_mass_ratio(&self) -> f64 {
+        self.tip_mass_ratio
+    }
+
+    /// Approximate heap size in bytes (for the cache's weigher).
+    pub fn size_bytes(&self) -> usize {
+        let p = self.points.first.len();
+        ((2 * self.points.width + 3) * p + 3 * self.n * (self.b + 1)) * std::mem::size_of::<f64>()
+    }
+
+    /// The lowest `options.num_frequencies` modes at each speed ratio, in the order given
+    /// (contract as [`super::ModalSystem::solve`]); at most a quarter of the spectrum
+    /// (`4 (k + 1) ≤ n`), the part shift-invert Lanczos resolves.
+    pub fn solve(
+        &self,
+        problem: &Problem,
+        speed_ratios: &[f64],
+        options: SolveOptions,
+        basis: &dyn Basis,
+    ) -> Result<Vec<SpeedSolution>, ModelError> {
+        check_request(
+            problem,
+            self.tip_mass_ratio,
+            self.n,
+            options.num_frequencies,
+            speed_ratios,
+        )?;
+        if 4 * (options.num_frequencies + 1) > self.n {
+            return Err(ModelError::invalid(
+                "num_frequencies",
+                format!(
+                    "the banded path serves the low end of the spectrum: at most {} of {} DOFs \
+                     (use the dense path, or `Solver`, which switches)",
+                    (self.n / 4).saturating_sub(1),
+                    self.n
+                ),
+            ));
+        }
+        let sampler = (options.mode_shape_stations > 0)
+            .then(|| ShapeSampler::new(basis, options.mode_shape_stations));
+        let s = problem.bending.softening();
+        let p = &self.points;
+        let tension = self.factor_rows(|q| self.tension_at(problem, q).max(0.0), &p.slope);
+        // Speeds are independent: solved on every core when there are several (each speed's
+        // arithmetic is that of a lone solve, so the answers do not depend on the split).
+        let one = |&gamma: &f64| -> Result<SpeedSolution, ModelError> {
+            let flapwise =
+                self.flapwise_modes(problem, gamma, options.num_frequencies, &tension)?;
+            crate::work::charge(shape_cost(options, self.b + 1))?;
+            let shift = s * gamma * gamma;
+            let modes = flapwise
+                .eigenvalues
+                .iter()
+                .zip(&flapwise.vectors)
+                .map(|(&lambda, q)| Mode {
+                    eigenvalue: lambda - shift,
+                    shape: sampler.as_ref().map(|sm| sm.sample(q)),
+                })
+                .collect();
+            Ok(SpeedSolution {
+                speed_ratio: gamma,
+                modes,
+            })
+        };
+        if speed_ratios.len() > 1 {
+            crate::work::parallel_try_map(speed_ratios, one)
+        } else {
+            speed_ratios.iter().map(one).collect()
+        }
+    }
+
+    /// The banded upper factor of the rows `sqrt(w) · row(p)` over all integration points,
+    /// by Givens rotations (`weight(p)` is `w` times the row's coefficient; zero skips it).
+    fn factor_rows(&self, coefficient: impl Fn(usize) -> f64, rows: &[f64]) -> Vec<f64> {
+        let (n, b, width) = (self.n, self.b, self.points.width);
+        let mut merge = Merge::new(n, b);
+        let p = &self.points;
+        for q in 0..p.first.len() {
+            let c = coefficient(q);
+            if c > 0.0 {
+                let scale = (p.weight[q] * c).sqrt();
+                merge.absorb(
+                    p.first[q],
+                    rows[q * width..(q + 1) * width].iter().map(|x| scale * x),
+                );
+            }
+        }
+        merge.r
+    }
+
+    /// The triangular factor `R` of `F` at speed ratio `γ`: `√ν R_K` (cached) with the rows
+    /// of `γ R_c` merged in, where `R_c` factors the tension rows (once per request).
+    fn factor(&self, problem: &Problem, tension: &[f64], gamma: f64) -> Vec<f64> {
+        let (n, b) = (self.n, self.b);
+        let root_nu = problem.nu.sqrt();
+        let mut merge = Merge::new(n, b);
+        // Rows of the stacked [√ν R_K; γ R_c], taken in order of their first column, so that
+        // each one's remainder lands in an empty row of R within a few rotations: O(n b²).
+        for j in 0..n {
+            let rows = up(b, j, j)..up(b, j, j) + b + 1;
+            merge.absorb(
+                j,
+                self.bending_factor[rows.clone()]
+                    .iter()
+                    .map(|x| root_nu * x),
+            );
+            if gamma != 0.0 {
+                merge.absorb(j, tension[rows].iter().map(|x| gamma * x));
+            }
+        }
+        merge.r
+    }
+
+    /// The tension `c(β)` per `γ²` at integration point `q` (`docs/model.md` §10).
+    fn tension_at(&self, problem: &Problem, q: usize) -> f64 {
+        problem.tension_from(self.points.tension[q])
+    }
+
+    /// `‖F q‖²`, evaluated point by point from the tabulated shape functions (the Rayleigh
+    /// numerator of `docs/model.md` §7; `c(β)` carries the tip mass's stiffening `μ(δ + 1)`).
+    fn factor_norm_squared(&self, problem: &Problem, gamma: f64, q: &[f64]) -> f64 {
+        let p = &self.points;
+        let width = p.width;
+        let g2 = gamma * gamma;
+        let mut sum = 0.0;
+        for k in 0..p.first.len() {
+            let range = k * width..(k + 1) * width;
+            let x = &q[p.first[k]..];
+            let dot = |row: &[f64]| -> f64 { row.iter().zip(x).map(|(a, b)| a * b).sum() };
+            let (s, c) = (dot(&p.slope[range.clone()]), dot(&p.curvature[range]));
+            sum += p.weight[k]
+                * (problem.nu * p.stiffness[k] * c * c
+                    + g2 * self.tension_at(problem, k).max(0.0) * s * s);
+        }
+        sum
+    }
+
+    /// Lowest `k` flapwise modes at `γ` (eigenvalues ascending, mass-normalised vectors with
+    /// the tip positive), checked by a Sturm count.
+    fn flapwise_modes(
+        &self,
+        problem: &Problem,
+        gamma: f64,
+        k: usize,
+        tension: &[f64],
+    ) -> Result<FlapwiseModes, ModelError> {
+        let n = self.n;
+        crate::work::charge(factor_cost(n, self.b))?;
+        let r = self.factor(problem, tension, gamma);
+        let want = (k + 1).min(n);
+        let mut attempt = 0;
+        loop {
+            let steps = lanczos_steps(n, k, attempt);
+            let seed = pseudo_random(n, attempt as u64 + 1);
+            let apply = apply_cost(n, self.b);
+            let outcome = lanczos(n, want, steps, &seed, apply, |x, out| {
+                self.apply(&r, x, out)
+            })
+            .and_then(|ritz| self.checked_modes(problem, gamma, k, &r, &ritz));
+            match outcome {
+                Ok(modes) => return Ok(modes),
+                Err(err @ ModelError::Stopped(_)) => return Err(err),
+                Err(err) if attempt + 1 >= LANCZOS_ATTEMPTS => return Err(err),
+                Err(_) => attempt += 1,
+            }
+        }
+    }
+
+    /// Maps Ritz vectors back to coefficients, takes Rayleigh quotients, and confirms by a
+    /// Sturm count that exactly `k` eigenvalues lie below a point past the `k`-th.
+    fn checked_modes(
+        &self,
+        problem: &Problem,
+        gamma: f64,
+        k: usize,
+        r: &[f64],
+        ritz: &Ritz,
+    ) -> Result<FlapwiseModes, ModelError> {
+        let n = self.n;
+        let mut pairs: Vec<(f64, Vec<f64>)> = ritz
+            .vectors
+            .iter()
+            .take(k)
+            .map(|y| {
+                let mut q = y.clone();
+                lower_transpose_solve(&self.lower, n, self.b, &mut q);
+                let mass = band_quadratic(&self.mass, n, self.b, &q);
+                let lambda = self.factor_norm_squared(problem, gamma, &q) / mass;
+                let mut scale = 1.0 / mass.sqrt();
+                if dot(&self.tip_value, &q[self.tip_first..]) < 0.0 {
+                    scale = -scale;
+                }
+                q.iter_mut().for_each(|x| *x *= scale);
+                (lambda, q)
+            })
+            .collect();
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let last = pairs.last().map_or(0.0, |p| p.0);
+        if k < n {
+            let sigma = match ritz.values.get(k).map(|theta| 1.0 / theta) {
+                Some(next) if next > last => last + 0.5 * (next - last),
+                _ => last * (1.0 + 1e-6),
+            };
+            crate::work::charge(factor_cost(n, self.b))?;
+            let below = sturm_count(r, &self.mass, n, self.b, sigma);
+            if below != k {
+                return Err(ModelError::EigenSolverFailed(format!(
+                    "the Sturm count finds {below} eigenvalues below {sigma:.6e} where the \
+                     Lanczos iteration found {k}"
+                )));
+            }
+        }
+        let (eigenvalues, vectors) = pairs.into_iter().unzip();
+        Ok(FlapwiseModes {
+            eigenvalues,
+            vectors,
+        })
+    }
+
+    /// `out = Lᵀ R⁻¹ R⁻ᵀ L x`.
+    fn apply(&self, r: &[f64], x: &[f64], out: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        lower_multiply(&self.lower, n, b, x, out);
+        upper_transpose_solve(r, n, b, out);
+        upper_solve(r, n, b, out);
+        lower_transpose_multiply_in_place(&self.lower, n, b, out);
+    }
+}
+
+/// What [`BandedSystem::flapwise_modes`] returns.
+struct FlapwiseModes {
+    eigenvalues: Vec<f64>,
+    vectors: Vec<Vec<f64>>,
+}
+
+/// Work of one `Lᵀ R⁻¹ R⁻ᵀ L x`: four band passes of `n (b + 1)`.
+fn apply_cost(n: usize, b: usize) -> f64 {
+    4.0 * (n * (b + 1)) as f64
+}
+
+/// Work of sampling `k` shapes at the requested stations, `width` DOFs per station.
+fn shape_cost(options: SolveOptions, width: usize) -> f64 {
+    (options.num_frequencies * options.mode_shape_stations * 2 * width) as f64
+}
+
+/// The most work Lanczos run `attempt` charges: every step to its cap, the tridiagonal
+/// eigen-solve every other step, the Ritz vectors, a Sturm count.
+fn attempt_cost(n: usize, b: usize, k: usize, attempt: usize) -> f64 {
+    let steps = lanczos_steps(n, k, attempt);
+    let want = (k + 1).min(n);
+    let apply = apply_cost(n, b);
+    let stepping: f64 = (1..=steps).map(|size| step_cost(n, apply, size)).sum();
+    let tridiagonal: f64 = (want..=steps)
+        .filter(|s| s % 2 == 0 || *s == steps)
+        .map(|s| (s as f64).powi(3))
+        .sum();
+    stepping + tridiagonal + (want * steps * n) as f64 + factor_cost(n, b)
+}
+
+/// The most work one speed charges on the banded path when its first Lanczos run succeeds
+/// (an upper bound: every step to the cap), for `n` DOFs, half-bandwidth `b` and `options`.
+pub fn speed_cost(n: usize, b: usize, options: SolveOptions) -> f64 {
+    factor_cost(n, b) + attempt_cost(n, b, options.num_frequencies, 0) + shape_cost(options, b + 1)
+}
+
+/// The most work one speed's restarts charge (runs 2 and 3).
+pub fn retry_cost(n: usize, b: usize, k: usize) -> f64 {
+    (1..LANCZOS_ATTEMPTS)
+        .map(|a| attempt_cost(n, b, k, a))
+        .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::basis::Discretization;
+    use crate::problem::Bending;
+
+    fn system() -> (BandedSystem, Problem) {
+        let basis = Discretization::Fem { elements: 60 }.build().unwrap();
+        let p = Problem::new(1.0, 0.4, 0.2, Bending::Flapwise).unwrap();
+        (BandedSystem::new(basis.as_ref(), 0.2).unwrap(), p)
+    }
+
+    #[test]
+    fn the_sturm_count_brackets_every_eigenvalue() {
+        let (s, p) = system();
+        let gamma = 7.0;
+        let p_ = &s.points;
+        let tension = s.factor_rows(|q| p.tension(p_.beta[q]), &p_.slope);
+        let r = s.factor(&p, &tension, gamma);
+        let modes = s.flapwise_modes(&p, gamma, 8, &tension).unwrap();
+        for (i, &lambda) in modes.eigenvalues.iter().enumerate() {
+            assert_eq!(sturm_count(&r, &s.mass, s.n, s.b, lambda * (1.0 - 1e-6)), i);
+            assert_eq!(
+                sturm_count(&r, &s.mass, s.n, s.b, lambda * (1.0 + 1e-6)),
+                i + 1
+            );
+        }
+    }
+
+    #[test]
+    fn the_factor_reproduces_the_assembled_stiffness() {
+        let basis = Discretization::Pim {
+            nodes: 25,
+            support_nodes: 4,
+            gauss_points: 4,
+        }
+        .build()
+        .unwrap();
+        let p = Problem::new(2.0, 0.3, 0.0, Bending::Flapwise).unwrap();
+        let s = BandedSystem::new(basis.as_ref(), 0.0).unwrap();
+        let a = crate::assemble::assemble(basis.as_ref());
+        let gamma = 3.0;
+        let p_ = &s.points;
+        let tension = s.factor_rows(|q| p.tension(p_.beta[q]), &p_.slope);
+        let r = s.factor(&p, &tension, gamma);
+        let (n, b) = (s.n, s.b);
+        for i in 0..n {
+            for j in i..(i + b + 1).min(n) {
+                let rtr: f64 = (0..=i)
+                    .filter(|&k| j - k <= b)
+                    .map(|k| r[up(b, k, i)] * r[up(b, k, j)])
+                    .sum();
+                let k = p.nu * a.stiffness[(i, j)]
+                    + gamma
+                        * gamma
+                        * (p.hub_ratio * a.hub_stiffening[(i, j)] + a.spin_stiffening[(i, j)]);
+                assert!(
+                    (rtr - k).abs() < 1e-9 * (1.0 + k.abs()),
+                    "({i}, {j}): {rtr} vs {k}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,52 @@
+//! Helpers shared by the library's integration tests.
+#![allow(dead_code)]
+
+use spinmodes_model::{Bending, Discretization, Problem, SolveOptions, natural_frequencies};
+
+/// `λ_i²` of the non-rotating cantilever (`docs/model.md` §4), `ν = 1`.
+pub const NON_ROTATING: [f64; 5] = [3.516015, 22.034492, 61.697214, 120.901916, 199.859530];
+
+pub fn problem(nu: f64, hub_ratio: f64, tip_mass_ratio: f64, bending: Bending) -> Problem {
+    Problem::new(nu, hub_ratio, tip_mass_ratio, bending).unwrap()
+}
+
+/// The lowest `k` dimensionless frequencies `ω̄` at each speed ratio.
+pub fn frequencies(d: Discretization, p: &Problem, speeds: &[f64], k: usize) -> Vec<Vec<f64>> {
+    let options = SolveOptions {
+        num_frequencies: k,
+        mode_shape_stations: 0,
+    };
+    natural_frequencies(&d, p, speeds, options)
+        .unwrap()
+        .into_iter()
+        .map(|s| s.modes.iter().map(|m| m.frequency().unwrap()).collect())
+        .collect()
+}
+
+/// `ω̄` of the strong form by shooting (`docs/model.md` §8).
+pub fn exact(p: &Problem, speed: f64, k: usize) -> Vec<f64> {
+    spinmodes_model::shooting::strong_form_eigenvalues(p, speed, k)
+        .into_iter()
+        .map(f64::sqrt)
+        .collect()
+}
+
+pub fn fem(elements: usize) -> Discretization {
+    Discretization::Fem { elements }
+}
+
+pub fn pim(nodes: usize) -> Discretization {
+    Discretization::Pim {
+        nodes,
+        support_nodes: 4,
+        gauss_points: 4,
+    }
+}
+
+pub fn amm(modes: usize) -> Discretization {
+    Discretization::Amm { modes }
+}
+
+pub fn relative(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}

@@ -1,0 +1,94 @@
+//! FGM section properties (`docs/model.md` §1–2): closed forms against independent numerical
+//! quadrature of `E(y)` and `ρ(y)` over the thickness, and the all-ceramic / all-metal limits.
+
+use spinmodes_model::material::{GradedMaterial, PAPER_CERAMIC, PAPER_METAL};
+use spinmodes_model::quadrature::gauss_legendre;
+
+/// `∫_{-h/2}^{h/2} f(y) dy` by 20-point Gauss on cells graded geometrically toward the metal
+/// face, where `((2y + h)/2h)^N` is not smooth for non-integer `N`.
+fn integrate_thickness(f: impl Fn(f64) -> f64, h: f64) -> f64 {
+    let rule = gauss_legendre(20);
+    let mut edges = vec![0.0];
+    edges.extend((0..60).rev().map(|k| 0.5f64.powi(k)));
+    edges
+        .windows(2)
+        .map(|cell| {
+            let (a, b) = (cell[0], cell[1]);
+            rule.iter()
+                .map(|&(x, w)| {
+                    let t = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                    0.5 * (b - a) * w * f(h * t - 0.5 * h) * h
+                })
+                .sum::<f64>()
+        })
+        .sum()
+}
+
+#[test]
+fn closed_forms_match_quadrature_over_the_thickness() {
+    let h = 0.02;
+    for n in [0.0, 0.5, 1.0, 2.0, 5.0, 20.0] {
+        let m = GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, n).unwrap();
+        let s = m.section(h);
+        let rho = integrate_thickness(|y| m.density_at(y, h), h) / h;
+        let e1 = integrate_thickness(|y| m.youngs_modulus_at(y, h), h);
+        let e2 = integrate_thickness(|y| m.youngs_modulus_at(y, h) * y, h);
+        let e3 = integrate_thickness(|y| m.youngs_modulus_at(y, h) * y * y, h);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
+        assert!(rel(s.mean_density, rho) < 1e-12, "N = {n}: ρ̄");
+        assert!(rel(s.e1, e1) < 1e-12, "N = {n}: E1");
+        assert!(rel(s.e3, e3) < 1e-12, "N = {n}: E3");
+        if n == 0.0 {
+            assert_eq!(s.e2, 0.0);
+            assert!(e2.abs() < 1e-12 * s.e1 * h);
+        } else {
+            assert!(rel(s.e2, e2) < 1e-11, "N = {n}: E2 {} vs {e2}", s.e2);
+        }
+        // ν is the same group written two ways (docs/model.md §2).
+        let nu_from_integrals = 12.0 * s.e3 * PAPER_METAL.density
+            / (PAPER_METAL.youngs_modulus * h.powi(3) * s.mean_density);
+        assert!(rel(m.nu(), nu_from_integrals) < 1e-13, "N = {n}: ν");
+    }
+}
+
+#[test]
+fn limits_are_all_ceramic_and_all_metal() {
+    let h = 0.02;
+    let ceramic = GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, 0.0).unwrap();
+    let s = ceramic.section(h);
+    assert_eq!(s.mean_density, PAPER_CERAMIC.density);
+    assert!((s.e3 - PAPER_CERAMIC.youngs_modulus * h.powi(3) / 12.0).abs() < 1e-9 * s.e3);
+    let expected_nu = (PAPER_CERAMIC.youngs_modulus / PAPER_METAL.youngs_modulus)
+        / (PAPER_CERAMIC.density / PAPER_METAL.density);
+    assert!((ceramic.nu() - expected_nu).abs() < 1e-13);
+
+    // As N grows the section tends to the metal's; the defect falls like 1/N.
+    let mut previous = f64::INFINITY;
+    for n in [10.0, 100.0, 1e3, 1e4, 1e6] {
+        let m = GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, n).unwrap();
+        let defect = (m.nu() - 1.0).abs();
+        assert!(defect < previous, "N = {n}");
+        assert!(defect < 5.0 / n, "N = {n}: ν - 1 = {defect}");
+        let s = m.section(h);
+        assert!((s.mean_density - PAPER_METAL.density).abs() < 300.0 / n);
+        previous = defect;
+    }
+}
+
+#[test]
+fn paper_values_of_nu_and_the_time_scale() {
+    let m = GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, 0.5).unwrap();
+    assert!((m.nu() - 1.611093).abs() < 5e-7, "ν = {}", m.nu());
+    let t = m.time_scale(5.0, 0.02);
+    assert!((t - 0.8515).abs() < 5e-5, "T = {t}");
+}
+
+#[test]
+fn invalid_materials_are_errors() {
+    assert!(GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, -0.1).is_err());
+    assert!(GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, f64::NAN).is_err());
+    let mut bad = PAPER_METAL;
+    bad.youngs_modulus = 0.0;
+    let err = GradedMaterial::new(PAPER_CERAMIC, bad, 1.0).unwrap_err();
+    assert!(err.to_string().contains("metal.youngs_modulus"), "{err}");
+}
