@@ -74,12 +74,7 @@ pub const DEFAULT_PIM: (usize, usize, usize) = match Discretization::PAPER_PIM {
     _ => (0, 0, 0),
 };
 
-/// Fewest PIM nodes (root and tip).
-pub const MIN_NODES: usize = 2;
-/// Fewest PIM support nodes.
-pub const MIN_SUPPORT_NODES: usize = 2;
-/// Fewest PIM Gauss points per cell (with 2 the PIM mass is nearly singular).
-pub const MIN_GAUSS_POINTS: usize = 3;
+pub use spinmodes_model::basis::pim::{MIN_GAUSS_POINTS, MIN_NODES, MIN_SUPPORT_NODES};
 
 impl MethodInput {
     /// The method list at `/methods`, the paper's three when absent.

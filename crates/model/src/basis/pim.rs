@@ -17,25 +17,33 @@ pub struct PointInterpolation {
     points: Vec<QuadraturePoint>,
 }
 
+/// Fewest PIM nodes (root and tip).
+pub const MIN_NODES: usize = 2;
+/// Fewest PIM support nodes (a complete cubic needs two nodes' values and slopes).
+pub const MIN_SUPPORT_NODES: usize = 2;
+/// Fewest PIM Gauss points per cell: one leaves `M̄` singular (rank `n - 1 < 2(n - 1)`), and
+/// with two it is nearly singular and spurious divergent modes appear.
+pub const MIN_GAUSS_POINTS: usize = 3;
+
 impl PointInterpolation {
-    /// `nodes ≥ 2` uniform nodes, `2 ≤ support_nodes ≤ nodes` (a complete cubic needs two
-    /// nodes' values and slopes), `gauss_points ≥ 2`.
+    /// `nodes ≥` [`MIN_NODES`] uniform nodes, [`MIN_SUPPORT_NODES`] `≤ support_nodes ≤ nodes`,
+    /// `gauss_points ≥` [`MIN_GAUSS_POINTS`].
     pub fn new(
         nodes: usize,
         support_nodes: usize,
         gauss_points: usize,
     ) -> Result<Self, ModelError> {
-        if nodes < 2 {
+        if nodes < MIN_NODES {
             return Err(ModelError::invalid(
                 "nodes",
-                format!("must be at least 2, got {nodes}"),
+                format!("must be at least {MIN_NODES}, got {nodes}"),
             ));
         }
-        if support_nodes < 2 {
+        if support_nodes < MIN_SUPPORT_NODES {
             return Err(ModelError::invalid(
                 "support_nodes",
                 format!(
-                    "must be at least 2 (a cubic through two nodes' values and slopes), got {support_nodes}"
+                    "must be at least {MIN_SUPPORT_NODES} (a cubic through two nodes' values and slopes), got {support_nodes}"
                 ),
             ));
         }
@@ -45,12 +53,11 @@ impl PointInterpolation {
                 format!("must not exceed the number of nodes ({nodes}), got {support_nodes}"),
             ));
         }
-        if gauss_points < 2 {
-            // One point per cell gives M̄ rank n - 1 < 2(n - 1): never positive definite.
+        if gauss_points < MIN_GAUSS_POINTS {
             return Err(ModelError::invalid(
                 "gauss_points",
                 format!(
-                    "must be at least 2 (one point per cell leaves the mass matrix singular), got {gauss_points}"
+                    "must be at least {MIN_GAUSS_POINTS} (fewer leave the mass matrix singular or nearly so), got {gauss_points}"
                 ),
             ));
         }
