@@ -534,7 +534,7 @@ pub struct PendingBytes {
 }
 
 /// Returns its bytes to [`PendingBytes`] when dropped.
-struct Charge {
+pub struct Charge {
     bytes: Arc<AtomicUsize>,
     size: usize,
 }
@@ -559,9 +559,34 @@ impl PendingBytes {
         self.bytes.load(Ordering::SeqCst)
     }
 
+    /// Adds `size` bytes if the total stays within the bound, else adds nothing and says so
+    /// (counted in `spinmodes_rejected_pending_bytes_total`).
+    pub fn try_add(&self, size: usize) -> bool {
+        let before = self.bytes.fetch_add(size, Ordering::SeqCst);
+        if before + size > self.limit {
+            self.bytes.fetch_sub(size, Ordering::SeqCst);
+            metrics::counter!("spinmodes_rejected_pending_bytes_total").increment(1);
+            return false;
+        }
+        true
+    }
+
+    /// Adds `size` bytes whatever the bound (the small problem that replaces a refused answer).
+    pub fn add(&self, size: usize) {
+        self.bytes.fetch_add(size, Ordering::SeqCst);
+    }
+
+    /// The guard that returns `size` bytes, added before, when it is dropped.
+    pub fn charge_of(&self, size: usize) -> Charge {
+        Charge {
+            bytes: self.bytes.clone(),
+            size,
+        }
+    }
+
     /// The answer, its bytes charged until its body is dropped (sent or abandoned); or 503
-    /// with `Retry-After` if they would pass the bound. Answers of unknown size (none today:
-    /// every body is built whole) and small ones (under 64 KiB) pass uncharged.
+    /// with `Retry-After` if they would pass the bound. Answers of unknown size (the batch
+    /// stream, which charges each line itself) and small ones (under 64 KiB) pass uncharged.
     pub fn charge(&self, response: Response<Body>) -> Response<Body> {
         use axum::response::IntoResponse;
         use http_body::Body as _;
@@ -571,10 +596,7 @@ impl PendingBytes {
         if size < 64 * 1024 {
             return response;
         }
-        let before = self.bytes.fetch_add(size, Ordering::SeqCst);
-        if before + size > self.limit {
-            self.bytes.fetch_sub(size, Ordering::SeqCst);
-            metrics::counter!("spinmodes_rejected_pending_bytes_total").increment(1);
+        if !self.try_add(size) {
             return ApiError::overloaded(
                 format!(
                     "the answer ({size} bytes) would pass the bound on answers waiting for \
@@ -585,10 +607,7 @@ impl PendingBytes {
             )
             .into_response();
         }
-        let charge = Charge {
-            bytes: self.bytes.clone(),
-            size,
-        };
+        let charge = self.charge_of(size);
         response.map(|body| Body::new(Tracked::new(body, charge)))
     }
 }
