@@ -1151,7 +1151,7 @@ components:
                     polynomial:
                       type: object
                       description: With polynomials true.
-                      required: [coefficients, rms_residual]
+                      required: [coefficients, rms_residual, describes_mode]
                       properties:
                         coefficients:
                           type: array
@@ -1162,6 +1162,9 @@ components:
                           description: C_2, C_3, C_4, C_5, C_6 (summing to 1).
                         rms_residual:
                           type: number
+                        describes_mode:
+                          type: boolean
+                          description: Whether the polynomial describes its mode (its residual at most 5 % of the shape's RMS). A false fit (a mode whose tip barely moves, scaled to a unit tip, or one too wavy for degree six) is not the mode and is not for ElastoDyn.
     SpeedList:
       type: array
       minItems: 1
@@ -1561,7 +1564,7 @@ components:
           type: object
           additionalProperties: false
           description: Every limit in force; `default` is the value when no flag or environment variable sets it.
-          required: [max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_reference_frequencies, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, min_nu, max_nu, max_hub_ratio, max_tip_mass_ratio, max_gradient_index, max_sections, max_taper_ratio, max_body_bytes, max_request_id_bytes, max_methods, max_speeds, max_work, max_mode_shape_values, max_mode_shape_speeds, max_excitation_orders, max_excitation_order, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, header_read_timeout_seconds, idle_timeout_seconds, write_timeout_seconds, max_connections, max_pending_response_bytes, shutdown_grace_seconds, max_header_bytes, max_header_lines, max_batch_lines, max_batch_work, batch_timeout_seconds, inline_work]
+          required: [max_speed_ratio, max_modes, max_elements, max_nodes, max_support_nodes, max_gauss_points, max_num_frequencies, max_mode_shape_stations, max_reference_frequencies, max_coupled_dofs, max_transient_dofs, max_samples, min_step, max_steps, max_duration, max_final_speed, min_nu, max_nu, max_hub_ratio, max_tip_mass_ratio, max_gradient_index, max_sections, max_section_ratio, max_taper_ratio, max_body_bytes, max_request_id_bytes, max_methods, max_speeds, max_work, max_mode_shape_values, max_mode_shape_speeds, max_excitation_orders, max_excitation_order, max_reference_speeds, max_gradient_indices, request_timeout_seconds, body_timeout_seconds, max_concurrent_heavy, max_queued_heavy, header_read_timeout_seconds, idle_timeout_seconds, write_timeout_seconds, max_connections, max_pending_response_bytes, shutdown_grace_seconds, max_header_bytes, max_header_lines, max_batch_lines, max_batch_work, batch_timeout_seconds, inline_work]
           properties:
             max_body_bytes:
               type: integer
@@ -1743,6 +1746,10 @@ components:
               type: integer
               default: 1000
               description: Most stations in a section table.
+            max_section_ratio:
+              type: number
+              default: 100000000
+              description: Largest ratio of a section table's largest to smallest mass, or stiffness (each column; 422 at the row of its smallest value).
             max_taper_ratio:
               type: number
               default: 10.0

@@ -460,6 +460,17 @@ impl StudyRequest {
         };
         let problem = Problem::new(nu, flap.hub_ratio, flap.tip_mass_ratio, Bending::Chordwise)
             .map_err(|e| ApiError::from_model(e, "/sections"))?;
+        // The lag family's ν (for a table, the edge-to-flap stiffness ratio at the root) is
+        // held to the same range as the flapwise one.
+        crate::api::inputs::beam::check_ranges(
+            &problem,
+            limits,
+            [
+                "/sections/0/edge_stiffness",
+                "/beam/hub_radius",
+                "/beam/tip_mass",
+            ],
+        )?;
         Ok(spinmodes_model::study::LagFamily { problem, profile })
     }
 

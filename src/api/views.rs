@@ -248,6 +248,10 @@ pub struct PolynomialJson {
     pub coefficients: [f64; 5],
     /// RMS of the fit's residual at the stations.
     pub rms_residual: f64,
+    /// Whether the polynomial describes its mode: its residual at most
+    /// [`spinmodes_model::polynomials::MAX_RELATIVE_RESIDUAL`] of the shape's RMS. A `false`
+    /// fit is not the mode and is not for ElastoDyn.
+    pub describes_mode: bool,
 }
 
 /// The mode-shapes answer.
@@ -299,6 +303,7 @@ impl ModeShapesResponse {
                             .map(|p| PolynomialJson {
                                 coefficients: p.coefficients,
                                 rms_residual: p.rms_residual,
+                                describes_mode: p.describes_mode(),
                             });
                         ShapeMode {
                             mode: m + 1,

@@ -369,6 +369,10 @@ async fn every_limit_is_served_and_declared_with_its_value() {
             format!("{} header lines", l.service.max_header_lines),
         ),
         (
+            "section tables",
+            format!("at most {:e} times", l.model.max_section_ratio),
+        ),
+        (
             "excitation orders / gradient indices",
             format!("at most {}", l.service.max_excitation_order),
         ),

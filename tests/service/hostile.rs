@@ -327,3 +327,94 @@ async fn under_integrated_pim_is_refused() {
     let (status, body) = s.post("/v1/frequencies", &pim(8)).await;
     assert_eq!(status, 200, "{body}");
 }
+
+/// A physical section table of `rows` (station, mass, flap, edge) on a 10 m beam.
+fn table(rows: &[(f64, f64, f64, f64)]) -> serde_json::Value {
+    let sections: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|&(station, mass, flap, edge)| {
+            serde_json::json!({"station": station, "mass_per_length": mass,
+                               "flap_stiffness": flap, "edge_stiffness": edge})
+        })
+        .collect();
+    serde_json::json!({"beam": {"length": 10.0}, "sections": sections, "rpm": [0]})
+}
+
+/// Issue 24 items 3 and 5: tables the solvers cannot resolve are refused with a 422 naming
+/// the column and row, never answered with a contradiction of the physics (before: a jump of
+/// 1e12 between stations gave FEM 20 λ = −29,963 and `"stable": false` at rest; masses of
+/// 1e-308 and 1e308 were answered with `/methods/0: NonPositivePivot`; an edge-to-flap ratio
+/// of 1e12 skipped the ν range). At rest every answered λ is positive.
+#[tokio::test]
+async fn extreme_section_tables_are_refused_not_answered_wrong() {
+    let s = Server::start().await;
+    let cases = [
+        // A stiffness jump of 1e12 between neighbours.
+        (
+            table(&[
+                (0.0, 10.0, 1e6, 1e6),
+                (0.5, 10.0, 1e6, 1e6),
+                (0.6, 10.0, 1e18, 1e6),
+                (1.0, 10.0, 1e18, 1e6),
+            ]),
+            "/sections/0/flap_stiffness",
+            "flapwise",
+        ),
+        // A drop of 1e-12.
+        (
+            table(&[
+                (0.0, 10.0, 1e6, 1e6),
+                (0.5, 10.0, 1e6, 1e6),
+                (0.6, 10.0, 1e6, 1e-6),
+                (1.0, 10.0, 1e6, 1e-6),
+            ]),
+            "/sections/2/edge_stiffness",
+            "chordwise",
+        ),
+        // Masses at the ends of the floating-point range.
+        (
+            table(&[(0.0, 1e-308, 1e6, 1e6), (1.0, 1e308, 1e6, 1e6)]),
+            "/sections/0/mass_per_length",
+            "flapwise",
+        ),
+        // An edge-to-flap stiffness ratio of 1e12 at the root: the lag family's ν.
+        (
+            table(&[(0.0, 10.0, 1e6, 1e18), (1.0, 10.0, 1e6, 1e18)]),
+            "/sections/0/edge_stiffness",
+            "both",
+        ),
+    ];
+    for (mut body, pointer, bending) in cases {
+        body["bending"] = serde_json::json!(bending);
+        let (status, problem) = s.post("/v1/frequencies", &body).await;
+        assert_eq!(status, 422, "{body} → {problem}");
+        assert_eq!(problem["pointer"], pointer, "{problem}");
+    }
+    // Within the bound, a rough table is solved, and at rest every λ is positive.
+    let mut rough = table(&[
+        (0.0, 10.0, 1e6, 1e6),
+        (0.5, 10.0, 1e6, 1e6),
+        (0.6, 10.0, 1e13, 1e6),
+        (1.0, 10.0, 1e13, 1e6),
+    ]);
+    rough["bending"] = serde_json::json!("flapwise");
+    let (status, answer) = s.post("/v1/frequencies", &rough).await;
+    if status == 200 {
+        for t in answer["tables"].as_array().unwrap() {
+            for row in t["rows"].as_array().unwrap() {
+                for l in row["eigenvalues"].as_array().unwrap() {
+                    assert!(l.as_f64().unwrap() > 0.0, "{t}");
+                }
+            }
+        }
+    } else {
+        assert_eq!(
+            (status, &answer["type"]),
+            (
+                422,
+                &serde_json::json!("urn:spinmodes:problem:solver-failed")
+            ),
+            "{answer}"
+        );
+    }
+}

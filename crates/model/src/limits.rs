@@ -58,6 +58,8 @@ pub struct ModelLimits {
     pub max_gradient_index: f64,
     /// Most stations in a section table.
     pub max_sections: usize,
+    /// Largest ratio of a section table's largest to smallest mass, or stiffness.
+    pub max_section_ratio: f64,
     /// Largest taper ratio, tip over root.
     pub max_taper_ratio: f64,
 }
@@ -87,6 +89,7 @@ impl Default for ModelLimits {
             max_tip_mass_ratio: 1e3,
             max_gradient_index: 1e3,
             max_sections: 1000,
+            max_section_ratio: crate::profile::MAX_SECTION_RATIO,
             max_taper_ratio: crate::profile::MAX_TAPER_RATIO,
         }
     }

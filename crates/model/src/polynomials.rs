@@ -8,6 +8,11 @@ use faer::linalg::solvers::SolveLstsq;
 
 use crate::error::ModelError;
 
+/// Largest residual, relative to the shape's own RMS, of a fit that describes its mode: past
+/// it the polynomial is not the mode (a shape whose tip barely moves, scaled to a unit tip, or
+/// a mode too wavy for degree six), and the answer says so rather than passing it on as data.
+pub const MAX_RELATIVE_RESIDUAL: f64 = 0.05;
+
 /// A fitted mode-shape polynomial.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModePolynomial {
@@ -15,9 +20,16 @@ pub struct ModePolynomial {
     pub coefficients: [f64; 5],
     /// `sqrt(mean((φ(β_j) - w_j)²))` over the stations.
     pub rms_residual: f64,
+    /// `rms_residual / sqrt(mean(w_j²))`: the misfit relative to the shape's size.
+    pub relative_residual: f64,
 }
 
 impl ModePolynomial {
+    /// Whether the fit describes its mode ([`MAX_RELATIVE_RESIDUAL`]).
+    pub fn describes_mode(&self) -> bool {
+        self.relative_residual <= MAX_RELATIVE_RESIDUAL
+    }
+
     /// `φ(β)`.
     pub fn value(&self, beta: f64) -> f64 {
         (2..=6)
@@ -51,14 +63,18 @@ pub fn fit(stations: &[f64], shape: &[f64]) -> Result<ModePolynomial, ModelError
     let polynomial = ModePolynomial {
         coefficients,
         rms_residual: 0.0,
+        relative_residual: 0.0,
     };
     let squares: f64 = stations
         .iter()
         .zip(shape)
         .map(|(&b, &w)| (polynomial.value(b) - w).powi(2))
         .sum();
+    let rms_residual = (squares / n as f64).sqrt();
+    let size = (shape.iter().map(|w| w * w).sum::<f64>() / n as f64).sqrt();
     Ok(ModePolynomial {
-        rms_residual: (squares / n as f64).sqrt(),
+        rms_residual,
+        relative_residual: rms_residual / size,
         ..polynomial
     })
 }
@@ -74,6 +90,7 @@ mod tests {
         let exact = ModePolynomial {
             coefficients: c,
             rms_residual: 0.0,
+            relative_residual: 0.0,
         };
         let shape: Vec<f64> = stations.iter().map(|&b| exact.value(b)).collect();
         let got = fit(&stations, &shape).unwrap();
@@ -81,5 +98,21 @@ mod tests {
             assert!((g - e).abs() < 1e-10, "{g} vs {e}");
         }
         assert!(got.rms_residual < 1e-12);
+        assert!(got.describes_mode());
+    }
+
+    /// A shape no sixth-order polynomial through a unit tip describes (a tip that barely
+    /// moves, scaled up: the RMS residual of 1.1e4) is flagged.
+    #[test]
+    fn a_fit_that_misses_its_mode_is_flagged() {
+        let stations: Vec<f64> = (0..=40).map(|j| j as f64 / 40.0).collect();
+        // sin(8πβ) scaled to a unit tip value of 1 at β = 1 after adding a tiny tip motion.
+        let shape: Vec<f64> = stations
+            .iter()
+            .map(|&b| 1e4 * (8.0 * std::f64::consts::PI * b).sin() + b.powi(2))
+            .collect();
+        let got = fit(&stations, &shape).unwrap();
+        assert!(got.rms_residual > 1e3, "{got:?}");
+        assert!(!got.describes_mode(), "{got:?}");
     }
 }

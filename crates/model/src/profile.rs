@@ -10,6 +10,12 @@ use crate::error::ModelError;
 /// blade or an arm; past it the quadrature's extra point no longer suffices).
 pub const MAX_TAPER_RATIO: f64 = 10.0;
 
+/// Largest ratio of a section table's largest to smallest mass, or stiffness. The dense
+/// eigen-solve loses about `log10(ratio)` digits to it; past 1e8 the lowest modes of a coarse
+/// mesh are round-off (a jump of 1e12 gave negative eigenvalues at rest). Real blades are far
+/// inside: the NREL 5-MW blade's flap stiffness spans 1.1e5, its mass 75.
+pub const MAX_SECTION_RATIO: f64 = 1e8;
+
 /// The section along the span, relative to the root (`β = 0`).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub enum Profile {
@@ -92,6 +98,16 @@ impl Profile {
         for (field, values) in [("mass", &mass), ("stiffness", &stiffness)] {
             if values.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
                 return Err(ModelError::invalid(field, "must be positive and finite"));
+            }
+            let ratio = section_ratio(values);
+            if ratio > MAX_SECTION_RATIO {
+                return Err(ModelError::invalid(
+                    field,
+                    format!(
+                        "its largest value is {ratio:e} times its smallest, more than \
+                         {MAX_SECTION_RATIO:e} (the solvers' accuracy ends there)"
+                    ),
+                ));
             }
         }
         let (m0, e0) = (mass[0], stiffness[0]);
@@ -233,6 +249,16 @@ impl Profile {
                 .collect(),
         }
     }
+}
+
+/// The ratio of the largest to the smallest of positive `values` (infinite when it overflows).
+pub fn section_ratio(values: &[f64]) -> f64 {
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    hi / lo
 }
 
 /// The piecewise-linear interpolant of `(xs, ys)` at `x`.

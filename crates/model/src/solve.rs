@@ -711,6 +711,16 @@ impl Solver {
         speed_ratios: &[f64],
         options: SolveOptions,
     ) -> Result<Vec<SpeedSolution>, ModelError> {
+        self.solve_unchecked(problem, speed_ratios, options)
+            .and_then(|solved| positive_at_rest(problem, solved))
+    }
+
+    fn solve_unchecked(
+        &self,
+        problem: &Problem,
+        speed_ratios: &[f64],
+        options: SolveOptions,
+    ) -> Result<Vec<SpeedSolution>, ModelError> {
         let basis = self.basis.as_ref();
         match &self.path {
             SolverPath::Dense(s) => s.solve(problem, speed_ratios, options, basis),
@@ -733,6 +743,34 @@ impl Solver {
             SolverPath::Banded(s) => s.solve(problem, speed_ratios, options, basis),
         }
     }
+}
+
+/// The physics every answer must obey (`docs/model.md` §2, §7): the stiffened operator
+/// `ν K̄ + γ² (δ C̄₀ + C̄₁ + μ(δ + 1) Ḡ)` is positive definite for a clamped beam (`K̄` is, and
+/// the tension is non-negative), so every `λ + s γ²` is positive, and at rest every `λ` is. A
+/// discretisation too ill-conditioned for its section (stiffness jumps of 1e12 between
+/// stations) breaks this in round-off: it is refused, never answered as an unstable beam.
+fn positive_at_rest(
+    problem: &Problem,
+    solved: Vec<SpeedSolution>,
+) -> Result<Vec<SpeedSolution>, ModelError> {
+    let s = problem.bending.softening();
+    for row in &solved {
+        let gamma = row.speed_ratio;
+        if let Some(mode) = row.modes.iter().position(|m| {
+            let stiffened = m.eigenvalue + s * gamma * gamma;
+            stiffened.is_nan() || stiffened <= 0.0
+        }) {
+            return Err(ModelError::EigenSolverFailed(format!(
+                "mode {} at speed ratio {gamma} has λ + sγ² = {:e}, not positive as the \
+                 stiffened beam's must be: the section is too ill-conditioned for this \
+                 discretisation (round-off); use a smoother table or another method",
+                mode + 1,
+                row.modes[mode].eigenvalue + s * gamma * gamma
+            )));
+        }
+    }
+    Ok(solved)
 }
 
 /// One system of [`solve_all`]: the prepared solver and what to compute with it.
@@ -800,7 +838,10 @@ pub fn solve_all(
             }
         }
     }
-    out.into_iter().flatten().collect()
+    out.into_iter()
+        .flatten()
+        .map(|solved| solved.and_then(|rows| positive_at_rest(problem, rows)))
+        .collect()
 }
 
 /// Assembles, reduces and solves in one call: the lowest `k` modes of a discretisation at each
@@ -827,4 +868,37 @@ pub fn natural_frequencies_for(
         speed_ratios,
         options,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::Bending;
+
+    fn row(speed_ratio: f64, eigenvalues: &[f64]) -> SpeedSolution {
+        SpeedSolution {
+            speed_ratio,
+            modes: eigenvalues
+                .iter()
+                .map(|&eigenvalue| Mode {
+                    eigenvalue,
+                    shape: None,
+                })
+                .collect(),
+        }
+    }
+
+    /// The physics check on every answer: a chordwise λ below −γ² (or any λ ≤ 0 at rest) is
+    /// refused as a solver failure; a chordwise λ between −γ² and 0 is a real divergence and
+    /// passes.
+    #[test]
+    fn answers_that_contradict_the_stiffened_beam_are_refused() {
+        let chordwise = Problem::new(1.0, 0.0, 0.0, Bending::Chordwise).unwrap();
+        let flapwise = Problem::new(1.0, 0.0, 0.0, Bending::Flapwise).unwrap();
+        assert!(positive_at_rest(&chordwise, vec![row(3.0, &[-5.0, 2.0])]).is_ok());
+        assert!(positive_at_rest(&chordwise, vec![row(0.0, &[3.5, -29_963.0])]).is_err());
+        assert!(positive_at_rest(&chordwise, vec![row(3.0, &[-9.5])]).is_err());
+        assert!(positive_at_rest(&flapwise, vec![row(3.0, &[-0.1])]).is_err());
+        assert!(positive_at_rest(&flapwise, vec![row(3.0, &[f64::NAN])]).is_err());
+    }
 }

@@ -122,6 +122,30 @@ fn check_stations(stations: &[f64], at: &str, most: usize) -> Result<(), ApiErro
     Ok(())
 }
 
+/// A column's range within `max_section_ratio` (largest over smallest), pointing at the row
+/// of its smallest value.
+fn check_ratio(values: &[f64], at: &str, column: &str, limits: &Limits) -> Result<(), ApiError> {
+    let max = limits.model.max_section_ratio;
+    let ratio = spinmodes_model::profile::section_ratio(values);
+    if ratio <= max {
+        return Ok(());
+    }
+    let row = |pick: fn(f64, f64) -> bool| {
+        (0..values.len())
+            .reduce(|a, b| if pick(values[b], values[a]) { b } else { a })
+            .unwrap_or(0)
+    };
+    let (smallest, largest) = (row(|b, a| b < a), row(|b, a| b > a));
+    Err(ApiError::invalid(
+        format!("{at}/{smallest}/{column}"),
+        format!(
+            "the column's largest value (row {largest}, {:e}) is {ratio:e} times its smallest \
+             (this row, {:e}): at most max_section_ratio = {max:e}",
+            values[largest], values[smallest]
+        ),
+    ))
+}
+
 /// A table's length within the limit, checked before its entries are.
 fn check_count(count: usize, at: &str, limits: &Limits) -> Result<(), ApiError> {
     if count > limits.model.max_sections {
@@ -154,6 +178,7 @@ pub fn physical_table(
 ) -> Result<(Profile, f64, f64), ApiError> {
     check_count(sections.len(), "/sections", limits)?;
     let mut columns: Columns = Default::default();
+    let (mut flaps, mut edges) = (Vec::new(), Vec::new());
     for (i, s) in sections.iter().enumerate() {
         let at = |field: &str| format!("/sections/{i}/{field}");
         let station = s
@@ -167,12 +192,17 @@ pub fn physical_table(
         let edge = required(at("edge_stiffness"), s.edge_stiffness)?;
         columns.0.push(station);
         columns.1.push(mass);
+        flaps.push(flap);
+        edges.push(edge);
         columns.2.push(match bending {
             Bending::Chordwise => edge,
             Bending::Flapwise => flap,
         });
     }
     check_stations(&columns.0, "/sections", limits.model.max_sections)?;
+    check_ratio(&columns.1, "/sections", "mass_per_length", limits)?;
+    check_ratio(&flaps, "/sections", "flap_stiffness", limits)?;
+    check_ratio(&edges, "/sections", "edge_stiffness", limits)?;
     let (m0, e0) = (columns.1[0], columns.2[0]);
     let profile = Profile::table(columns.0, columns.1, columns.2)
         .map_err(|e| ApiError::from_model(e, "/sections"))?;
@@ -200,5 +230,7 @@ pub fn relative_table(
         columns.2.push(required(field("stiffness"), s.stiffness)?);
     }
     check_stations(&columns.0, at, limits.model.max_sections)?;
+    check_ratio(&columns.1, at, "mass", limits)?;
+    check_ratio(&columns.2, at, "stiffness", limits)?;
     Profile::table(columns.0, columns.1, columns.2).map_err(|e| ApiError::from_model(e, at))
 }
