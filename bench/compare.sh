@@ -30,5 +30,17 @@ done <<'REQ'
 /v1/mode-shapes|application/json|{"speed_ratios": [10]}
 /v1/transient|application/json|{"methods": [{"method": "fem", "elements": 4}], "spin_up": {"duration": 2}}
 /v1/frequencies|application/json|{"rpm": [0, 100, 250]}
+/v1/frequencies|text/csv|{"rpm": [0, 100, 250], "reference": true}
+/v1/campbell|image/svg+xml|{"excitation_orders": [1, 2]}
+/v1/campbell|text/csv|{"excitation_orders": [1, 2]}
+/v1/campbell?table=crossings|text/csv|{"excitation_orders": [1, 2]}
+/v1/campbell?table=tracks|text/csv|{"bending": "both", "excitation_orders": [1]}
+/v1/sweeps/gradient-index|image/svg+xml|{"gradient_indices": [0, 1, 5], "speed_ratios": [5]}
+/v1/sweeps/gradient-index|text/csv|{"gradient_indices": [0, 1, 5], "speed_ratios": [5]}
+/v1/mode-shapes|image/svg+xml|{"speed_ratios": [10]}
+/v1/mode-shapes|text/csv|{"speed_ratios": [10]}
+/v1/mode-shapes|application/json|{"speed_ratios": [10], "polynomials": true}
+/v1/transient|image/svg+xml|{"methods": [{"method": "fem", "elements": 4}], "spin_up": {"duration": 2}}
+/v1/transient|text/csv|{"methods": [{"method": "fem", "elements": 4}], "spin_up": {"duration": 2}}
 REQ
 echo "$same identical, $differ differ"

@@ -7,11 +7,16 @@ Prints, one JSON line each:
              the costliest request solved inline, then the ten-order Campbell diagram;
   slowloris  connections still open 12 s after 2,000 clients each sent half a header;
   idle       whether a new client is served while `max_connections` idle connections are held;
-  readers    peak RSS (MiB) of the server while 40 clients never read a 20 MB answer.
+  readers    peak RSS (MiB) of the server while 40 clients never read a 20 MB answer;
+  endless_batch_line  bytes a client got the server to read of one batch line that never
+             ends (20 s at most), the server's CPU seconds, and whether it answered and closed;
+  unread_batch  RSS (MiB) before, at the peak and after the client left, for a batch of 64
+             lines with 20 MB answers each that the client never reads (20 s).
 """
 
 import asyncio
 import json
+import os
 import resource
 import sys
 import time
@@ -30,6 +35,12 @@ def rss_mib():
             if line.startswith("VmRSS:"):
                 return int(line.split()[1]) / 1024
     return 0.0
+
+
+def cpu_seconds():
+    with open(f"/proc/{PID}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def request(method, path, body=b""):
@@ -171,6 +182,60 @@ async def readers():
         w.close()
 
 
+BATCH_HEAD = (b"POST /v1/batch HTTP/1.1\r\nhost: x\r\ncontent-type: application/x-ndjson\r\n"
+              b"transfer-encoding: chunked\r\n\r\n")
+
+
+async def endless_batch_line():
+    """Issue 24 item 1: one line with no newline, sent as fast as the server reads it."""
+    r, w = await asyncio.open_connection(HOST, PORT)
+    w.write(BATCH_HEAD)
+    block = b" " * (1 << 20)
+    chunk = f"{len(block):x}\r\n".encode() + block + b"\r\n"
+    cpu, sent, start = cpu_seconds(), 0, time.perf_counter()
+    closed = False
+    while time.perf_counter() - start < 20:
+        try:
+            w.write(chunk)
+            await asyncio.wait_for(w.drain(), 2)
+            sent += len(block)
+        except asyncio.TimeoutError:
+            continue
+        except (OSError, ConnectionError):
+            closed = True
+            break
+    answer = b""
+    try:
+        answer = await asyncio.wait_for(r.read(1 << 16), 2)
+    except (asyncio.TimeoutError, OSError, ConnectionError):
+        pass
+    w.close()
+    print(json.dumps({"endless_batch_line": {
+        "seconds": round(time.perf_counter() - start, 1), "bytes_sent": sent,
+        "server_cpu_s": round(cpu_seconds() - cpu, 2), "closed": closed,
+        "answered_413": b'"status":413' in answer}}))
+
+
+async def unread_batch():
+    """Issue 24 item 2: 64 lines with 20 MB answers each, never read."""
+    line = json.dumps({"dimensionless": {"nu": 1},
+                       "methods": [{"method": "fem", "elements": 400}, {"method": "fem", "elements": 401}],
+                       "speed_ratios": list(range(10)), "num_frequencies": 50,
+                       "mode_shapes": True, "mode_shape_stations": 1001}).encode() + b"\n"
+    body = line * 64
+    base = rss_mib()
+    r, w = await asyncio.open_connection(HOST, PORT)
+    w.write(BATCH_HEAD + f"{len(body):x}\r\n".encode() + body + b"\r\n0\r\n\r\n")
+    peak = base
+    for _ in range(200):
+        peak = max(peak, rss_mib())
+        await asyncio.sleep(0.1)
+    w.close()
+    await asyncio.sleep(5)
+    print(json.dumps({"unread_batch": {"lines": 64, "rss_before_mib": round(base),
+                                       "peak_rss_mib": round(peak), "rss_after_leaving_mib": round(rss_mib())}}))
+
+
 async def main():
     methods = json.loads(
         await asyncio.to_thread(lambda: __import__("urllib.request").request.urlopen(
@@ -180,6 +245,8 @@ async def main():
     await slowloris()
     await idle_lockout(cap)
     await readers()
+    await endless_batch_line()
+    await unread_batch()
 
 
 asyncio.run(main())

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Hostile clients (issue 13) against the release binary: probe latency under inline floods,
-# slow-loris heads, held idle connections at the cap, clients that never read.
+# slow-loris heads, held idle connections at the cap, clients that never read, and the
+# batch floods of issue 24 (a line that never ends, a batch whose answers are never read).
 #   bash bench/hostile.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -16,7 +16,6 @@ pub mod limits;
 pub mod metrics;
 pub mod middleware;
 pub mod negotiate;
-pub mod plot;
 pub mod requests;
 pub mod response;
 pub mod state;

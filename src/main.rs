@@ -424,7 +424,9 @@ fn render_text(response: &FrequencyResponse) -> String {
         let _ = writeln!(
             out,
             "\n{} {} ({} DOFs)",
-            table.method, table.discretization, table.dofs
+            table.method,
+            serde_json::to_string(&table.discretization).unwrap_or_default(),
+            table.dofs
         );
         let modes = table.rows.first().map_or(0, |r| r.frequencies.len());
         let _ = write!(out, "{:>10}", "γ");

@@ -225,14 +225,11 @@ impl FrequencyColumns {
 fn discretization_cell(table: &Table) -> String {
     table
         .discretization
-        .as_object()
-        .map(|o| {
-            o.iter()
-                .map(|(k, v)| format!("{k}={v}"))
-                .collect::<Vec<_>>()
-                .join(";")
-        })
-        .unwrap_or_default()
+        .parameters()
+        .iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect::<Vec<_>>()
+        .join(";")
 }
 
 /// The records of a frequency answer (every table, then the reference as method

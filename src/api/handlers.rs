@@ -1,8 +1,8 @@
-//! The handlers, one file per endpoint: negotiate the form, turn the body into a study
-//! ([`crate::api::requests`]), solve it through the heavy-work gate ([`AppState::run`]), and
-//! answer in the negotiated form. No handler checks a field itself.
-//!
-//! [`AppState::run`]: crate::api::state::AppState::run
+//! The handlers, one file per endpoint. Every study endpoint has the same skeleton, written
+//! once in [`respond_with`]: negotiate the form among those its [`Answer`] offers, turn the
+//! body into a study ([`crate::api::requests`]), solve it through the heavy-work gate
+//! ([`AppState::run`]), and answer in the negotiated form. A handler says only what its
+//! study is and how it is solved; no handler checks a field itself.
 
 pub mod batch;
 pub mod campbell;
@@ -12,9 +12,79 @@ pub mod service;
 pub mod sweep;
 pub mod transient;
 
-use axum::http::StatusCode;
+use axum::http::{HeaderMap, StatusCode};
+use axum::response::Response;
 
 use crate::api::error::ApiError;
+use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::state::AppState;
+use spinmodes_model::cache::ModelCache;
+
+/// An endpoint's answer in every form it offers: JSON always, CSV and SVG where
+/// [`Answer::FORMS`] lists them (only those are ever asked for: [`negotiate`] picks among
+/// them). One implementation per endpoint, beside its answer type.
+pub trait Answer: Send + 'static {
+    /// The forms offered, the default first.
+    const FORMS: &'static [Format];
+
+    /// The JSON form's bytes.
+    fn json(&self) -> Result<Vec<u8>, ApiError>;
+
+    /// The CSV form, where offered.
+    fn csv(&self) -> Result<String, ApiError> {
+        Err(not_offered(Format::Csv))
+    }
+
+    /// The SVG form, where offered.
+    fn svg(&self) -> Result<String, ApiError> {
+        Err(not_offered(Format::Svg))
+    }
+
+    /// The answer's bytes in `format`.
+    fn render(&self, format: Format) -> Result<Vec<u8>, ApiError> {
+        match format {
+            Format::Svg => self.svg().map(String::into_bytes),
+            Format::Csv => self.csv().map(String::into_bytes),
+            Format::Json | Format::Ndjson => self.json(),
+        }
+    }
+}
+
+/// A form an answer does not offer (never reached: [`negotiate`] offers only
+/// [`Answer::FORMS`]).
+fn not_offered(format: Format) -> ApiError {
+    ApiError::new(
+        StatusCode::INTERNAL_SERVER_ERROR,
+        "internal",
+        format!("this answer has no {} form", format.media_type()),
+    )
+}
+
+/// The skeleton of every study endpoint: the form negotiated among `A::FORMS` (406 first),
+/// the study built from the request by `study` (422 naming the field), solved by `solve`
+/// through the heavy-work gate with the study's `work` as its budget (`heavy`: always off the
+/// executor), and answered in the negotiated form.
+pub async fn respond_with<S, A>(
+    state: &AppState,
+    headers: &HeaderMap,
+    study: impl FnOnce(&crate::api::limits::Limits) -> Result<S, ApiError>,
+    work: impl FnOnce(&S) -> (f64, bool),
+    solve: impl FnOnce(S, &ModelCache) -> Result<A, ApiError> + Send + 'static,
+) -> Result<Response, ApiError>
+where
+    S: Send + 'static,
+    A: Answer,
+{
+    let format = negotiate(headers, A::FORMS)?;
+    let study = study(&state.limits)?;
+    let (work, heavy) = work(&study);
+    let body = state
+        .run(work, heavy, move |cache| {
+            solve(study, cache)?.render(format)
+        })
+        .await?;
+    Ok(respond(format, body))
+}
 
 /// A 500 for a body that could not be encoded (never expected: every answer is plain data).
 pub fn encoding_failed(e: &dyn std::fmt::Display) -> ApiError {

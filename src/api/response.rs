@@ -125,7 +125,7 @@ impl FrequencyResponse {
             .into_iter()
             .map(|table: MethodTable| Table {
                 method: table.discretization.method(),
-                discretization: discretization_json(&table.discretization),
+                discretization: DiscretizationOut(table.discretization),
                 dofs: table.dofs,
                 num_frequencies: table.num_frequencies,
                 cache: table.cache.map_or("miss", |c| c.as_str()),
@@ -164,19 +164,39 @@ impl FrequencyResponse {
     }
 }
 
-/// The `discretization` object of a table: the method's parameters.
-pub fn discretization_json(d: &Discretization) -> serde_json::Value {
-    use serde_json::json;
-    match *d {
-        Discretization::Amm { modes } => json!({ "modes": modes }),
-        Discretization::Fem { elements } => json!({ "elements": elements }),
-        Discretization::Pim {
-            nodes,
-            support_nodes,
-            gauss_points,
-        } => {
-            json!({ "nodes": nodes, "support_nodes": support_nodes, "gauss_points": gauss_points })
+/// The `discretization` object of a table: the method's parameters, `{"modes"}`,
+/// `{"elements"}` or `{"nodes", "support_nodes", "gauss_points"}`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DiscretizationOut(pub Discretization);
+
+impl DiscretizationOut {
+    /// The parameters as `(name, value)` pairs, in the answer's order.
+    pub fn parameters(&self) -> Vec<(&'static str, usize)> {
+        match self.0 {
+            Discretization::Amm { modes } => vec![("modes", modes)],
+            Discretization::Fem { elements } => vec![("elements", elements)],
+            Discretization::Pim {
+                nodes,
+                support_nodes,
+                gauss_points,
+            } => vec![
+                ("nodes", nodes),
+                ("support_nodes", support_nodes),
+                ("gauss_points", gauss_points),
+            ],
         }
+    }
+}
+
+impl Serialize for DiscretizationOut {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let parameters = self.parameters();
+        let mut map = serializer.serialize_map(Some(parameters.len()))?;
+        for (name, value) in parameters {
+            map.serialize_entry(name, &value)?;
+        }
+        map.end()
     }
 }
 
@@ -315,7 +335,7 @@ pub struct Table {
     /// `"amm"`, `"fem"` or `"pim"`.
     pub method: &'static str,
     /// The method's parameters, e.g. `{"modes": 4}`.
-    pub discretization: serde_json::Value,
+    pub discretization: DiscretizationOut,
     /// Degrees of freedom after clamping.
     pub dofs: usize,
     /// Frequencies per row: the request's `num_frequencies`, or the DOF count if smaller.
@@ -555,7 +575,11 @@ mod tests {
             let rows: Vec<Row> = xs.chunks(7).map(|c| row(c, full)).collect();
             let table = |method: &'static str| Table {
                 method,
-                discretization: serde_json::json!({ "nodes": 11, "support_nodes": 4 }),
+                discretization: DiscretizationOut(Discretization::Pim {
+                    nodes: 11,
+                    support_nodes: 4,
+                    gauss_points: 4,
+                }),
                 dofs: 20,
                 num_frequencies: 7,
                 cache: "hit",

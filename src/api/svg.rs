@@ -1,76 +1,33 @@
-//! Every SVG answer: the charts drawn from the answers' own data by [`crate::api::plot`],
+//! Every SVG answer: the charts drawn from the answers' own data by [`crate::chart`],
 //! axes in the units the request asked for (converted by [`spinmodes_model::units`]). A method keeps its
 //! dash pattern and a mode its colour ([`colour_order`]) in every figure.
 
-use serde_json::Value;
-
 use crate::api::error::ApiError;
-use crate::api::plot::{Chart, Curve, Entry, Guide, Marker, Panel, Stroke, render_svg};
 use crate::api::requests::campbell::CampbellStudy;
 use crate::api::requests::sweep::SweepStudy;
+use crate::api::response::DiscretizationOut;
 use crate::api::views::transient::TransientResponse;
 use crate::api::views::{CampbellResponse, ModeShapesResponse, SweepResponse};
+use crate::chart::{
+    Chart, Curve, Entry, Guide, Marker, Panel, Stroke, colour_of, mode_colours, render_svg, short,
+    significant,
+};
+use spinmodes_model::Discretization;
 use spinmodes_model::coupled::Coupling;
 use spinmodes_model::units::{TimeScale, frequency_in, speed_in};
 
 /// `"FEM, 10 elements"`: a method's legend entry, short enough for a column-wide figure.
-fn method_label(method: &str, discretization: &Value) -> String {
-    let count = |key: &str| discretization[key].as_u64().unwrap_or(0);
+fn method_label(method: &str, discretization: &DiscretizationOut) -> String {
     let name = method.to_uppercase();
-    match method {
-        "amm" => format!("{name}, {} modes", count("modes")),
-        "fem" => format!("{name}, {} elements", count("elements")),
-        "pim" => format!(
-            "{name}, {} nodes, {} support, {} Gauss",
-            count("nodes"),
-            count("support_nodes"),
-            count("gauss_points")
-        ),
-        _ => name,
+    match discretization.0 {
+        Discretization::Amm { modes } => format!("{name}, {modes} modes"),
+        Discretization::Fem { elements } => format!("{name}, {elements} elements"),
+        Discretization::Pim {
+            nodes,
+            support_nodes,
+            gauss_points,
+        } => format!("{name}, {nodes} nodes, {support_nodes} support, {gauss_points} Gauss"),
     }
-}
-
-/// The colour order of mode labels: by number, then plane (`flap`, `lag`, `axial`), so that
-/// `lag k` is colour `k - 1` in a one-plane figure, and `flap 1, lag 1, flap 2, …` take the
-/// palette in turn when both planes are drawn.
-pub fn colour_order(labels: &mut Vec<String>) {
-    fn key(label: &str) -> (usize, usize, String) {
-        let mut parts = label.rsplitn(2, ' ');
-        let number = parts.next().and_then(|n| n.parse().ok()).unwrap_or(0);
-        let kind = parts.next().unwrap_or("");
-        let rank = ["flap", "lag", "axial"]
-            .iter()
-            .position(|k| *k == kind)
-            .unwrap_or(3);
-        (number, rank, label.to_string())
-    }
-    labels.sort_by_key(|l| key(l));
-    labels.dedup();
-}
-
-/// The legend's mode entries and each label's colour.
-fn mode_colours<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<String> {
-    let mut all: Vec<String> = labels.map(str::to_string).collect();
-    colour_order(&mut all);
-    all
-}
-
-fn colour_of(order: &[String], label: &str) -> usize {
-    order.iter().position(|l| l == label).unwrap_or(0)
-}
-
-/// `x` to four significant digits, for a title.
-fn significant(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return short(x);
-    }
-    let decimals = (3 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$}")
-}
-
-/// `x` as the shortest decimal that reads back to it.
-fn short(x: f64) -> String {
-    format!("{x}")
 }
 
 /// The Campbell diagram: each tracked mode ([`spinmodes_model::study::tracking`]) against speed, a
@@ -163,25 +120,25 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
 /// The methods of a figure in order of first appearance; each one's dash pattern is its
 /// index.
 #[derive(Default)]
-struct Methods<'a>(Vec<(&'a str, &'a Value)>);
+struct Methods<'a>(Vec<(&'a str, &'a DiscretizationOut)>);
 
 impl<'a> Methods<'a> {
     /// Notes a method (once).
-    fn add(&mut self, method: &'a str, discretization: &'a Value) {
+    fn add(&mut self, method: &'a str, discretization: &'a DiscretizationOut) {
         if self.of(method, discretization).is_none() {
             self.0.push((method, discretization));
         }
     }
 
     /// Its index, if noted.
-    fn of(&self, method: &str, discretization: &Value) -> Option<usize> {
+    fn of(&self, method: &str, discretization: &DiscretizationOut) -> Option<usize> {
         self.0
             .iter()
             .position(|(m, d)| *m == method && *d == discretization)
     }
 
     /// Its dash pattern.
-    fn stroke(&self, method: &str, discretization: &Value) -> Stroke {
+    fn stroke(&self, method: &str, discretization: &DiscretizationOut) -> Stroke {
         Stroke::of(self.of(method, discretization).unwrap_or(0))
     }
 
@@ -200,7 +157,9 @@ fn colour_entries(labels: &[String]) -> impl Iterator<Item = Entry> + '_ {
 }
 
 /// A dash-pattern entry per method, in order.
-fn method_entries<'a>(methods: impl Iterator<Item = (&'a str, &'a Value)>) -> Vec<Entry> {
+fn method_entries<'a>(
+    methods: impl Iterator<Item = (&'a str, &'a DiscretizationOut)>,
+) -> Vec<Entry> {
     methods
         .enumerate()
         .map(|(i, (m, d))| Entry::Stroke(method_label(m, d), Stroke::of(i)))
@@ -389,9 +348,9 @@ pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
     Ok(render_svg(&Chart {
         title: format!(
             "Spin-up to {} rad/s in {} s, N = {}",
-            response.parameters["final_speed"],
-            response.parameters["ramp_time"],
-            response.parameters["gradient_index"]
+            json_number(response.parameters.final_speed),
+            json_number(response.parameters.ramp_time),
+            json_number(response.parameters.gradient_index)
         ),
         x_label: "time t [s]".into(),
         y_label: "tip transverse deflection [m]".into(),
@@ -403,4 +362,9 @@ pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
         legend,
         y_from_zero: false,
     }))
+}
+
+/// A number as the JSON answer writes it (`5.0`, not `5`), for titles quoting the request.
+fn json_number(x: f64) -> String {
+    serde_json::Number::from_f64(x).map_or_else(|| x.to_string(), |n| n.to_string())
 }

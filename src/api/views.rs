@@ -5,10 +5,9 @@
 pub mod transient;
 
 use serde::Serialize;
-use serde_json::Value;
 
 use crate::api::requests::Axes;
-use crate::api::response::{FrequencyResponse, Parameters, Units, discretization_json};
+use crate::api::response::{DiscretizationOut, FrequencyResponse, Parameters, Units};
 use spinmodes_model::study::campbell::Excitation;
 use spinmodes_model::study::{Solved, Study, unit_tip};
 
@@ -85,6 +84,15 @@ pub struct Tracking {
     pub stations: Option<usize>,
 }
 
+/// The units of a Campbell diagram's axes, as the request named them.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct AxesOut {
+    /// The speed axis: `speed_ratio`, `rad_s` or `rpm`.
+    pub speed: &'static str,
+    /// The frequency axis: `dimensionless`, `hz` or `rad_s`.
+    pub frequency: &'static str,
+}
+
 /// The data behind a Campbell diagram.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CampbellResponse {
@@ -92,7 +100,7 @@ pub struct CampbellResponse {
     #[serde(flatten)]
     pub frequencies: FrequencyResponse,
     /// The axes of the picture.
-    pub axes: Value,
+    pub axes: AxesOut,
     /// The excitation lines and their crossings.
     pub excitation: Vec<ExcitationOut>,
     /// How the modes were tracked.
@@ -182,10 +190,10 @@ impl CampbellResponse {
             .collect();
         Self {
             frequencies: FrequencyResponse::new(study, solved),
-            axes: serde_json::json!({
-                "speed": axes.speed.as_str(),
-                "frequency": axes.frequency.as_str(),
-            }),
+            axes: AxesOut {
+                speed: axes.speed.as_str(),
+                frequency: axes.frequency.as_str(),
+            },
             excitation,
             tracking,
             tracks,
@@ -218,7 +226,7 @@ pub struct ShapeSet {
     /// Method.
     pub method: &'static str,
     /// Its parameters.
-    pub discretization: Value,
+    pub discretization: DiscretizationOut,
     /// `γ`.
     pub speed_ratio: f64,
     /// Each mode: its number, frequency and deflection (unit tip deflection).
@@ -316,7 +324,7 @@ impl ModeShapesResponse {
                     .collect();
                 shapes.push(ShapeSet {
                     method: table.discretization.method(),
-                    discretization: discretization_json(&table.discretization),
+                    discretization: DiscretizationOut(table.discretization),
                     speed_ratio: row.speed.speed_ratio,
                     modes,
                 });

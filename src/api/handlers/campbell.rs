@@ -7,10 +7,11 @@ use axum::response::Response;
 use serde::Deserialize;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::json;
+use crate::api::handlers::{Answer, json, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
-use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::negotiate::Format;
+use crate::api::requests::campbell::CampbellStudy;
 use crate::api::requests::{StudyRequest, campbell};
 use crate::api::state::AppState;
 use crate::api::views::CampbellResponse;
@@ -38,6 +39,34 @@ pub struct CampbellQuery {
     pub table: CsvTable,
 }
 
+/// The Campbell diagram, its crossings and its tracked modes, with the study its figure is
+/// drawn for and the CSV table asked for.
+pub struct CampbellAnswer {
+    campbell: CampbellStudy,
+    response: CampbellResponse,
+    table: CsvTable,
+}
+
+impl Answer for CampbellAnswer {
+    const FORMS: &'static [Format] = &[Format::Json, Format::Csv, Format::Svg];
+
+    fn json(&self) -> Result<Vec<u8>, ApiError> {
+        json(&self.response).map(String::into_bytes)
+    }
+
+    fn csv(&self) -> Result<String, ApiError> {
+        Ok(match self.table {
+            CsvTable::Frequencies => csv::frequencies(&self.response.frequencies),
+            CsvTable::Crossings => csv::crossings(&self.response),
+            CsvTable::Tracks => csv::tracks(&self.response),
+        })
+    }
+
+    fn svg(&self) -> Result<String, ApiError> {
+        svg::campbell(&self.campbell, &self.response)
+    }
+}
+
 /// The Campbell diagram and its crossings.
 pub async fn handle(
     State(state): State<AppState>,
@@ -52,10 +81,12 @@ pub async fn handle(
             format!("the query string is not valid: {}", e.body_text()),
         )
     })?;
-    let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let campbell = campbell::study(&request, &state.limits)?;
-    let body = state
-        .run(campbell.work(), false, move |cache| {
+    respond_with(
+        &state,
+        &headers,
+        |limits| campbell::study(&request, limits),
+        |campbell| (campbell.work(), false),
+        move |campbell, cache| {
             let study = &campbell.study;
             let (solved, excitation) =
                 spinmodes_model::study::campbell::diagram(study, cache, &campbell.orders)?;
@@ -67,15 +98,12 @@ pub async fn handle(
                 campbell.axes,
                 campbell.shapes_in_answer,
             );
-            match (format, query.table) {
-                (Format::Svg, _) => svg::campbell(&campbell, &response),
-                (Format::Csv, CsvTable::Frequencies) => Ok(csv::frequencies(&response.frequencies)),
-                (Format::Csv, CsvTable::Crossings) => Ok(csv::crossings(&response)),
-                (Format::Csv, CsvTable::Tracks) => Ok(csv::tracks(&response)),
-                // NDJSON is not offered here (`negotiate` picks among the offered forms).
-                (Format::Json | Format::Ndjson, _) => json(&response),
-            }
-        })
-        .await?;
-    Ok(respond(format, body))
+            Ok(CampbellAnswer {
+                campbell,
+                response,
+                table: query.table,
+            })
+        },
+    )
+    .await
 }

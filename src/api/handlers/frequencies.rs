@@ -6,10 +6,10 @@ use axum::response::Response;
 
 use crate::api::csv;
 use crate::api::error::ApiError;
-use crate::api::handlers::encoding_failed;
+use crate::api::handlers::{Answer, encoding_failed, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
-use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::negotiate::Format;
 use crate::api::requests::{StudyRequest, frequencies};
 use crate::api::response::FrequencyResponse;
 use crate::api::state::AppState;
@@ -22,16 +22,14 @@ pub async fn handle(
     headers: HeaderMap,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
-    let format = negotiate(&headers, &[Format::Json, Format::Csv])?;
-    let study = frequencies::study(&request, &state.limits)?;
-    let heavy = study.reference;
-    let response = state
-        .run(study.work(), heavy, move |cache| answer(&study, cache))
-        .await?;
-    Ok(match format {
-        Format::Csv => respond(format, csv::frequencies(&response)),
-        _ => respond(format, response.to_json().map_err(|e| encoding_failed(&e))?),
-    })
+    respond_with(
+        &state,
+        &headers,
+        |limits| frequencies::study(&request, limits),
+        |study| (study.work(), study.reference),
+        |study, cache| answer(&study, cache),
+    )
+    .await
 }
 
 /// A frequency study solved and answered (a request, or one line of `/v1/batch`), its solve
@@ -40,4 +38,16 @@ pub fn answer(study: &Study, cache: &ModelCache) -> Result<FrequencyResponse, Ap
     let solved = spinmodes_model::study::solve(study, cache)?;
     record_study(&solved);
     Ok(FrequencyResponse::new(study, solved))
+}
+
+impl Answer for FrequencyResponse {
+    const FORMS: &'static [Format] = &[Format::Json, Format::Csv];
+
+    fn json(&self) -> Result<Vec<u8>, ApiError> {
+        self.to_json().map_err(|e| encoding_failed(&e))
+    }
+
+    fn csv(&self) -> Result<String, ApiError> {
+        Ok(csv::frequencies(self))
+    }
 }

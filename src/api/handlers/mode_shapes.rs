@@ -5,14 +5,30 @@ use axum::http::HeaderMap;
 use axum::response::Response;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::json_sized;
+use crate::api::handlers::{Answer, json_sized, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
-use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::negotiate::Format;
 use crate::api::requests::{StudyRequest, mode_shapes};
 use crate::api::state::AppState;
 use crate::api::views::ModeShapesResponse;
 use crate::api::{csv, svg};
+
+impl Answer for ModeShapesResponse {
+    const FORMS: &'static [Format] = &[Format::Json, Format::Csv, Format::Svg];
+
+    fn json(&self) -> Result<Vec<u8>, ApiError> {
+        json_sized(self, self.size_hint()).map(String::into_bytes)
+    }
+
+    fn csv(&self) -> Result<String, ApiError> {
+        Ok(csv::mode_shapes(self))
+    }
+
+    fn svg(&self) -> Result<String, ApiError> {
+        svg::mode_shapes(self)
+    }
+}
 
 /// Mode shapes, unit tip deflection.
 pub async fn handle(
@@ -20,20 +36,17 @@ pub async fn handle(
     headers: HeaderMap,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
-    let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let study = mode_shapes::study(&request, &state.limits)?;
     let polynomials = request.polynomials.unwrap_or(false);
-    let body = state
-        .run(study.work(), false, move |cache| {
+    respond_with(
+        &state,
+        &headers,
+        |limits| mode_shapes::study(&request, limits),
+        |study| (study.work(), false),
+        move |study, cache| {
             let solved = spinmodes_model::study::solve(&study, cache)?;
             record_study(&solved);
-            let response = ModeShapesResponse::new(&study, solved, polynomials);
-            match format {
-                Format::Svg => svg::mode_shapes(&response),
-                Format::Csv => Ok(csv::mode_shapes(&response)),
-                Format::Json | Format::Ndjson => json_sized(&response, response.size_hint()),
-            }
-        })
-        .await?;
-    Ok(respond(format, body))
+            Ok(ModeShapesResponse::new(&study, solved, polynomials))
+        },
+    )
+    .await
 }

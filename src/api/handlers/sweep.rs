@@ -5,26 +5,51 @@ use axum::http::HeaderMap;
 use axum::response::Response;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::json;
+use crate::api::handlers::{Answer, json, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
-use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::negotiate::Format;
+use crate::api::requests::sweep::SweepStudy;
 use crate::api::requests::{StudyRequest, sweep};
 use crate::api::response::FrequencyResponse;
 use crate::api::state::AppState;
 use crate::api::views::{SweepPoint, SweepResponse};
 use crate::api::{csv, svg};
 
-/// Frequencies against the gradient index.
+/// The sweep, with the study its figure is drawn for.
+pub struct SweepAnswer {
+    sweep: SweepStudy,
+    response: SweepResponse,
+}
+
+impl Answer for SweepAnswer {
+    const FORMS: &'static [Format] = &[Format::Json, Format::Csv, Format::Svg];
+
+    fn json(&self) -> Result<Vec<u8>, ApiError> {
+        json(&self.response).map(String::into_bytes)
+    }
+
+    fn csv(&self) -> Result<String, ApiError> {
+        Ok(csv::sweep(&self.response))
+    }
+
+    fn svg(&self) -> Result<String, ApiError> {
+        svg::sweep(&self.sweep, &self.response)
+    }
+}
+
+/// Frequencies against the gradient index `N`.
 pub async fn handle(
     State(state): State<AppState>,
     headers: HeaderMap,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
-    let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let sweep = sweep::study(&request, &state.limits)?;
-    let body = state
-        .run(sweep.work(), false, move |cache| {
+    respond_with(
+        &state,
+        &headers,
+        |limits| sweep::study(&request, limits),
+        |sweep| (sweep.work(), false),
+        |sweep, cache| {
             let mut points = Vec::with_capacity(sweep.studies.len());
             for (study, &gradient_index) in sweep.studies.iter().zip(&sweep.gradient_indices) {
                 let solved = spinmodes_model::study::solve(study, cache)?;
@@ -38,12 +63,8 @@ pub async fn handle(
                 gradient_indices: sweep.gradient_indices.clone(),
                 sweep: points,
             };
-            match format {
-                Format::Svg => svg::sweep(&sweep, &response),
-                Format::Csv => Ok(csv::sweep(&response)),
-                Format::Json | Format::Ndjson => json(&response),
-            }
-        })
-        .await?;
-    Ok(respond(format, body))
+            Ok(SweepAnswer { sweep, response })
+        },
+    )
+    .await
 }

@@ -5,13 +5,29 @@ use axum::http::HeaderMap;
 use axum::response::Response;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::json;
+use crate::api::handlers::{Answer, json, respond_with};
 use crate::api::json_body::JsonBody;
-use crate::api::negotiate::{Format, negotiate, respond};
+use crate::api::negotiate::Format;
 use crate::api::requests::transient::TransientRequest;
 use crate::api::state::AppState;
-use crate::api::views::transient::solve;
+use crate::api::views::transient::TransientResponse;
 use crate::api::{csv, svg};
+
+impl Answer for TransientResponse {
+    const FORMS: &'static [Format] = &[Format::Json, Format::Csv, Format::Svg];
+
+    fn json(&self) -> Result<Vec<u8>, ApiError> {
+        json(self).map(String::into_bytes)
+    }
+
+    fn csv(&self) -> Result<String, ApiError> {
+        Ok(csv::transient(self))
+    }
+
+    fn svg(&self) -> Result<String, ApiError> {
+        svg::transient(self)
+    }
+}
 
 /// The tip histories.
 pub async fn handle(
@@ -19,17 +35,24 @@ pub async fn handle(
     headers: HeaderMap,
     JsonBody(request): JsonBody<TransientRequest>,
 ) -> Result<Response, ApiError> {
-    let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let study = request.validate(&state.limits)?;
-    let body = state
-        .run(study.work(), true, move |_cache| {
-            let response = solve(&study)?;
-            match format {
-                Format::Svg => svg::transient(&response),
-                Format::Csv => Ok(csv::transient(&response)),
-                Format::Json | Format::Ndjson => json(&response),
+    respond_with(
+        &state,
+        &headers,
+        |limits| request.validate(limits),
+        |study| (study.work(), true),
+        |study, _cache| {
+            let histories = spinmodes_model::transient::simulate_study(&study)?;
+            for h in &histories {
+                crate::api::metrics::record_transient(h.discretization.method(), h.seconds);
             }
-        })
-        .await?;
-    Ok(respond(format, body))
+            let first = spinmodes_model::transient::first_chordwise_frequency_at_rest(
+                &study.beam,
+                &study.material,
+                &study.profile,
+            )
+            .map_err(|e| ApiError::from_model(e, "/beam"))?;
+            Ok(TransientResponse::new(&study, histories, first))
+        },
+    )
+    .await
 }

@@ -705,6 +705,50 @@ fn draw_legend(out: &mut String, entries: &[Entry], at: &[(f64, f64)], top: f64,
     out.push_str("</g>\n");
 }
 
+/// The colour order of mode labels: by number, then plane (`flap`, `lag`, `axial`), so that
+/// `lag k` is colour `k - 1` in a one-plane figure, and `flap 1, lag 1, flap 2, …` take the
+/// palette in turn when both planes are drawn.
+pub fn colour_order(labels: &mut Vec<String>) {
+    fn key(label: &str) -> (usize, usize, String) {
+        let mut parts = label.rsplitn(2, ' ');
+        let number = parts.next().and_then(|n| n.parse().ok()).unwrap_or(0);
+        let kind = parts.next().unwrap_or("");
+        let rank = ["flap", "lag", "axial"]
+            .iter()
+            .position(|k| *k == kind)
+            .unwrap_or(3);
+        (number, rank, label.to_string())
+    }
+    labels.sort_by_key(|l| key(l));
+    labels.dedup();
+}
+
+/// The legend's mode entries and each label's colour.
+pub fn mode_colours<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut all: Vec<String> = labels.map(str::to_string).collect();
+    colour_order(&mut all);
+    all
+}
+
+/// The colour index of `label` in `order` ([`mode_colours`]).
+pub fn colour_of(order: &[String], label: &str) -> usize {
+    order.iter().position(|l| l == label).unwrap_or(0)
+}
+
+/// `x` to four significant digits, for a title.
+pub fn significant(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return short(x);
+    }
+    let decimals = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+/// `x` as the shortest decimal that reads back to it.
+pub fn short(x: f64) -> String {
+    format!("{x}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
