@@ -509,8 +509,11 @@ components:
         bending:
           type: string
           enum: [chordwise, flapwise, both]
-          default: chordwise
           description: |
+            Absent: chordwise, but for a physical section table the planes it gives (both with
+            flap_stiffness and edge_stiffness in every row, where both is taken; flapwise with
+            flap_stiffness only), as /v1/methods' defaults.bending_with_sections says. No
+            schema default, since a generated client would send it.
             chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
             method's flapwise and chordwise families side by side, every row's modes ascending
             and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
@@ -624,8 +627,11 @@ components:
         bending:
           type: string
           enum: [chordwise, flapwise, both]
-          default: chordwise
           description: |
+            Absent: chordwise, but for a physical section table the planes it gives (both with
+            flap_stiffness and edge_stiffness in every row, where both is taken; flapwise with
+            flap_stiffness only), as /v1/methods' defaults.bending_with_sections says. No
+            schema default, since a generated client would send it.
             chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
             method's flapwise and chordwise families side by side, every row's modes ascending
             and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
@@ -829,8 +835,11 @@ components:
         bending:
           type: string
           enum: [chordwise, flapwise, both]
-          default: chordwise
           description: |
+            Absent: chordwise, but for a physical section table the planes it gives (both with
+            flap_stiffness and edge_stiffness in every row, where both is taken; flapwise with
+            flap_stiffness only), as /v1/methods' defaults.bending_with_sections says. No
+            schema default, since a generated client would send it.
             chordwise (in the plane of rotation, s = 1), flapwise (s = 0), or both: each
             method's flapwise and chordwise families side by side, every row's modes ascending
             and named in mode_labels (flap 1, lag 1, …; num_frequencies per family). A section
@@ -1185,13 +1194,11 @@ components:
         width:
           type: number
           exclusiveMinimum: 0
-          default: 0.02
-          description: b (m)
+          description: b (m); absent, the paper's 0.02 (/v1/methods' defaults.beam.width). Not with a section table (422), so no schema default, which a generated client would send.
         thickness:
           type: number
           exclusiveMinimum: 0
-          default: 0.02
-          description: h (m), the grading direction
+          description: h (m), the grading direction; absent, the paper's 0.02 (/v1/methods' defaults.beam.thickness). Not with a section table (422), so no schema default.
         hub_radius:
           type: number
           minimum: 0
@@ -1237,7 +1244,8 @@ components:
       items:
         type: object
         additionalProperties: false
-        required: [station, mass_per_length, flap_stiffness, edge_stiffness]
+        required: [station, mass_per_length]
+        description: A station. flap_stiffness is required where the flapwise family is asked, edge_stiffness where the chordwise one is (422 naming the row).
         properties:
           station:
             type: number

@@ -1,6 +1,9 @@
 """Calls every operation of the Python client generated from openapi.yaml against a running
 server: once with a default-constructed request, once with a real one. Each must answer 200
-with a body the client parses (the check that found issue #12's item 3)."""
+with a body the client parses (the check that found issue #12's item 3). Then requests built
+with the client's constructors, as a user writes them (issue 25 item 1): the NREL 5-MW section
+table (Beam(length=61.5, hub_radius=1.5): the client sends every schema default of Beam), a
+taper, and a Campbell diagram of both planes of the table."""
 
 import sys
 
@@ -24,9 +27,11 @@ from spinmodes_client.models import (
 
 client = Client(base_url=sys.argv[1], timeout=60.0)
 failures = []
+checks = []
 
 
 def check(name, response, model):
+    checks.append(name)
     ok = response.status_code == 200 and isinstance(response.parsed, model)
     print(f"{name}: {response.status_code} {type(response.parsed).__name__}")
     if not ok:
@@ -62,9 +67,49 @@ for name, module, request, answer, body in cases:
     check(f"{name} (default request)", module.sync_detailed(client=client, body=request()), answer)
     check(f"{name} (real request)", module.sync_detailed(client=client, body=real(request, body)), answer)
 check("methods", methods.sync_detailed(client=client), MethodsResponse)
+
+import json  # noqa: E402
+import pathlib  # noqa: E402
+
+from spinmodes_client.models import (  # noqa: E402
+    Axes,
+    AxesFrequency,
+    AxesSpeed,
+    Beam,
+    CampbellRequestBending,
+    Material,
+    MethodType1,
+    Range,
+    SectionTableItem,
+    Taper,
+)
+
+blade = json.loads((pathlib.Path(__file__).parent.parent / "examples" / "nrel5mw_blade.json").read_text())
+sections = [
+    SectionTableItem(station=r["station"], mass_per_length=r["mass_per_length"],
+                     flap_stiffness=r["flap_stiffness"], edge_stiffness=r["edge_stiffness"])
+    for r in blade["sections"]
+]
+table = frequencies.sync_detailed(client=client, body=FrequencyRequest(
+    beam=Beam(length=61.5, hub_radius=1.5), sections=sections, rpm=[0.0, 12.1],
+    methods=[MethodType1(method="fem", elements=40)]))
+check("frequencies, section table from constructors", table, FrequencyResponse)
+if table.status_code == 200:
+    labels = table.parsed.tables[0].rows[0].mode_labels
+    print("  mode labels:", labels)
+    if not ("flap 1" in labels and "lag 1" in labels):
+        failures.append(f"section table: both planes expected, got {labels}")
+check("frequencies, taper from constructors", frequencies.sync_detailed(client=client, body=FrequencyRequest(
+    beam=Beam(length=2.0, width=0.05, thickness=0.01, taper=Taper(width_ratio=0.5, thickness_ratio=0.6)),
+    material=Material(gradient_index=2.0), rpm=[0.0, 300.0])), FrequencyResponse)
+both = campbell.sync_detailed(client=client, body=CampbellRequest(
+    beam=Beam(length=61.5, hub_radius=1.5), sections=sections, bending=CampbellRequestBending.BOTH,
+    rpm_range=Range(from_=0.0, to=15.0, steps=16), methods=[MethodType1(method="fem", elements=40)],
+    excitation_orders=[1.0, 2.0, 3.0], axes=Axes(frequency=AxesFrequency.HZ, speed=AxesSpeed.RPM)))
+check("campbell, both planes of the table from constructors", both, CampbellResponse)
 print("healthz:", healthz.sync_detailed(client=client).status_code)
 
-print(f"{2 * len(cases) + 1 - len(failures)} passed, {len(failures)} failed")
+print(f"{len(checks) - len(failures)} passed, {len(failures)} failed")
 if failures:
     print("\n".join(failures))
     sys.exit(1)

@@ -217,7 +217,8 @@ impl StudyRequest {
                 ));
             }
         }
-        let both = self.bending == Some(BendingInput::Both);
+        let asked = self.bending_asked(rules);
+        let both = asked == BendingInput::Both;
         if both && !rules.both_planes {
             return Err(ApiError::invalid(
                 "/bending",
@@ -228,9 +229,9 @@ impl StudyRequest {
                 ),
             ));
         }
-        let bending = match self.bending {
-            None | Some(BendingInput::Chordwise) => Bending::Chordwise,
-            Some(BendingInput::Flapwise | BendingInput::Both) => Bending::Flapwise,
+        let bending = match asked {
+            BendingInput::Chordwise => Bending::Chordwise,
+            BendingInput::Flapwise | BendingInput::Both => Bending::Flapwise,
         };
         let (problem, time_scale, physical, profile) = match (&self.dimensionless, &self.sections) {
             (Some(d), sections) => {
@@ -431,6 +432,28 @@ impl StudyRequest {
             ["/sections", "/beam/hub_radius", "/beam/tip_mass"],
         )?;
         Ok((problem, TimeScale::new(t), profile))
+    }
+
+    /// The plane(s) asked for: `bending` as given; when absent, for a physical section table
+    /// the planes it gives (`both` with flap and edge stiffness in every row, where both are
+    /// taken: the endpoint takes them, no reference, bending only; else the one it gives, or
+    /// chordwise), and chordwise otherwise (the paper's).
+    pub fn bending_asked(&self, rules: &Rules) -> BendingInput {
+        if let Some(given) = self.bending {
+            return given;
+        }
+        let both_taken = rules.both_planes
+            && self.reference != Some(true)
+            && matches!(self.coupling, None | Some(CouplingInput::Bending));
+        match self
+            .sections
+            .as_deref()
+            .map(crate::api::inputs::profile::table_planes)
+        {
+            Some((true, true)) if both_taken => BendingInput::Both,
+            Some((true, false)) => BendingInput::Flapwise,
+            _ => BendingInput::Chordwise,
+        }
     }
 
     /// The chordwise family of `bending: "both"` beside the flapwise `flap`: the same groups

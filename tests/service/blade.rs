@@ -105,3 +105,44 @@ async fn its_elastodyn_mode_shapes_are_the_published_polynomials() {
         assert!(gap < 0.005, "{bending}: the shapes differ by {gap}");
     }
 }
+
+/// Issue 25 item 4: with `bending` absent a table answers the planes it gives (both families
+/// for the NREL blade's flap and edge columns, labelled `flap k` and `lag k`), and a plane
+/// asked for needs only its own column: a flapwise table with no edge stiffness is solved, a
+/// chordwise one without it is 422 naming the first row's missing field. Before, the table's
+/// default was the chordwise family alone, and every row needed both stiffnesses.
+#[tokio::test]
+async fn a_table_answers_the_planes_it_gives_and_needs_only_their_columns() {
+    let s = Server::start().await;
+    let mut body = blade("flapwise");
+    body.as_object_mut().unwrap().remove("bending");
+    let (status, answer) = s.post("/v1/frequencies", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_eq!(
+        answer["parameters"]["bending"], "both",
+        "{}",
+        answer["parameters"]
+    );
+    let labels = answer["tables"][0]["rows"][0]["mode_labels"].to_string();
+    assert!(
+        labels.contains("flap 1") && labels.contains("lag 1"),
+        "{labels}"
+    );
+    let mut flap_only = blade("flapwise");
+    for row in flap_only["sections"].as_array_mut().unwrap() {
+        row.as_object_mut().unwrap().remove("edge_stiffness");
+    }
+    let (status, answer) = s.post("/v1/frequencies", &flap_only).await;
+    assert_eq!(status, 200, "{answer}");
+    let mut unspecified = flap_only.clone();
+    unspecified.as_object_mut().unwrap().remove("bending");
+    let (status, answer) = s.post("/v1/frequencies", &unspecified).await;
+    assert_eq!(
+        (status, &answer["parameters"]["bending"]),
+        (200, &json!("flapwise"))
+    );
+    flap_only["bending"] = json!("chordwise");
+    let (status, problem) = s.post("/v1/frequencies", &flap_only).await;
+    assert_eq!(status, 422, "{problem}");
+    assert_eq!(problem["pointer"], "/sections/0/edge_stiffness");
+}

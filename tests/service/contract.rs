@@ -156,6 +156,39 @@ async fn a_default_constructed_request_of_every_operation_is_accepted() {
     }
 }
 
+/// Issue 25 item 1: what a client generated from the spec sends for a section-table request
+/// built with its constructors (`Beam(length=61.5, hub_radius=1.5)`: every declared default of
+/// `Beam` filled in, and of the request itself) is accepted, and answers both planes of the
+/// table (`bending` absent: the planes the table gives). Before, `Beam`'s width and thickness
+/// defaults were sent and refused: `/beam/width: does not apply with a section table`.
+#[tokio::test]
+async fn a_generated_clients_section_table_request_is_accepted() {
+    let s = Server::start().await;
+    let spec = spec();
+    let schemas = &spec["components"]["schemas"];
+    let blade: Value =
+        serde_json::from_str(include_str!("../../examples/nrel5mw_blade.json")).unwrap();
+    for (path, schema) in &OPERATIONS[..4] {
+        if *schema == "SweepRequest" {
+            continue; // no table on the gradient-index sweep
+        }
+        let mut body = defaults_body(&spec, &schemas[schema]);
+        let mut beam = defaults_body(&spec, &schemas["Beam"]);
+        beam["length"] = json!(61.5);
+        beam["hub_radius"] = json!(1.5);
+        body["beam"] = beam;
+        body["sections"] = blade["sections"].clone();
+        body["rpm"] = json!([0, 12.1]);
+        let (status, answer) = s.post(path, &body).await;
+        assert_eq!(status, 200, "{path} {body}: {answer}");
+        let labels = answer.to_string();
+        assert!(
+            labels.contains("flap 1") && labels.contains("lag 1"),
+            "{path}: {labels:.300}"
+        );
+    }
+}
+
 /// Every `default` a request schema declares is the server's: the same value as
 /// `/v1/methods`' defaults, and the same answer as the field left out.
 #[tokio::test]
@@ -169,8 +202,17 @@ async fn openapi_defaults_are_the_servers() {
         let declared = &schemas[schema]["properties"][property]["default"];
         assert_eq!(declared, expected, "{schema}.{property}");
     };
-    for field in ["length", "width", "thickness", "hub_radius", "tip_mass"] {
+    for field in ["length", "hub_radius", "tip_mass"] {
         check("Beam", field, &served["beam"][field]);
+    }
+    // Width and thickness do not apply with a section table: no schema default (a client
+    // would send it), the server's fallback in the description.
+    for field in ["width", "thickness"] {
+        let prop = &schemas["Beam"]["properties"][field];
+        assert!(prop.get("default").is_none(), "Beam.{field}");
+        let fallback = served["beam"][field].as_f64().unwrap().to_string();
+        let text = prop["description"].as_str().unwrap();
+        assert!(text.contains(&fallback), "Beam.{field}: {text}");
     }
     check(
         "Material",

@@ -54,6 +54,7 @@ pub fn methods_document(limits: &Limits, cache_capacity_bytes: u64) -> Value {
                                      "steps": DEFAULT_SPEED_RANGE.steps},
             "gradient_indices": DEFAULT_GRADIENT_INDICES,
             "bending": "chordwise",
+            "bending_with_sections": "the planes a physical table gives: both with flap_stiffness and edge_stiffness in every row (where both is taken: not with reference or a coupled model, not on the sweep; chordwise there), flapwise with flap_stiffness only, else chordwise",
             "coupling": "bending",
             "num_frequencies": DEFAULT_NUM_FREQUENCIES,
             "mode_shapes": false,

@@ -170,15 +170,18 @@ fn required(pointer: String, value: Option<f64>) -> Result<f64, ApiError> {
 
 /// A physical table at `/sections` for the bending plane: its profile, and the root's mass per
 /// length (kg/m) and stiffness (N·m²) for the time scale. Chordwise bending takes the edge
-/// stiffness, flapwise the flap stiffness.
+/// stiffness, flapwise the flap stiffness; only the column the plane takes is required.
 pub fn physical_table(
     sections: &[SectionInput],
     bending: Bending,
     limits: &Limits,
 ) -> Result<(Profile, f64, f64), ApiError> {
     check_count(sections.len(), "/sections", limits)?;
+    let column = match bending {
+        Bending::Chordwise => "edge_stiffness",
+        Bending::Flapwise => "flap_stiffness",
+    };
     let mut columns: Columns = Default::default();
-    let (mut flaps, mut edges) = (Vec::new(), Vec::new());
     for (i, s) in sections.iter().enumerate() {
         let at = |field: &str| format!("/sections/{i}/{field}");
         let station = s
@@ -187,26 +190,31 @@ pub fn physical_table(
         if !station.is_finite() {
             return Err(ApiError::invalid(at("station"), "must be finite"));
         }
-        let mass = required(at("mass_per_length"), s.mass_per_length)?;
-        let flap = required(at("flap_stiffness"), s.flap_stiffness)?;
-        let edge = required(at("edge_stiffness"), s.edge_stiffness)?;
         columns.0.push(station);
-        columns.1.push(mass);
-        flaps.push(flap);
-        edges.push(edge);
-        columns.2.push(match bending {
-            Bending::Chordwise => edge,
-            Bending::Flapwise => flap,
-        });
+        columns
+            .1
+            .push(required(at("mass_per_length"), s.mass_per_length)?);
+        let stiffness = match bending {
+            Bending::Chordwise => s.edge_stiffness,
+            Bending::Flapwise => s.flap_stiffness,
+        };
+        columns.2.push(required(at(column), stiffness)?);
     }
     check_stations(&columns.0, "/sections", limits.model.max_sections)?;
     check_ratio(&columns.1, "/sections", "mass_per_length", limits)?;
-    check_ratio(&flaps, "/sections", "flap_stiffness", limits)?;
-    check_ratio(&edges, "/sections", "edge_stiffness", limits)?;
+    check_ratio(&columns.2, "/sections", column, limits)?;
     let (m0, e0) = (columns.1[0], columns.2[0]);
     let profile = Profile::table(columns.0, columns.1, columns.2)
         .map_err(|e| ApiError::from_model(e, "/sections"))?;
     Ok((profile, m0, e0))
+}
+
+/// The planes a physical table gives: flap and edge stiffness in every row, or only one of them.
+pub fn table_planes(sections: &[SectionInput]) -> (bool, bool) {
+    (
+        sections.iter().all(|s| s.flap_stiffness.is_some()),
+        sections.iter().all(|s| s.edge_stiffness.is_some()),
+    )
 }
 
 /// A dimensionless table at `/dimensionless/sections`.
