@@ -255,7 +255,18 @@ paths:
       summary: Mode shapes of modes 1..k per method at one or a few speeds (at most 10).
       description: |
         Deflection along the beam at `mode_shape_stations` (default 101) evenly spaced stations,
-        normalised to unit tip deflection. JSON by default, `text/csv`, `image/svg+xml`.
+        normalised to unit tip deflection. JSON by default, `text/csv`, `image/svg+xml`. A
+        physical request's sets carry the speed in every unit (as given in its own) and each
+        mode its frequency in rad/s and Hz, as /v1/frequencies' rows do.
+      parameters:
+        - name: table
+          in: query
+          required: false
+          description: Which table the CSV form holds. polynomials (with polynomials true, else 422) is one line per method, speed and mode with C2 … C6, rms_residual and describes_mode.
+          schema:
+            type: string
+            enum: [shapes, polynomials]
+            default: shapes
       requestBody:
         required: true
         content:
@@ -1140,6 +1151,12 @@ components:
                 type: object
               speed_ratio:
                 type: number
+              angular_speed:
+                type: number
+                description: Ω (rad/s), physical requests only (as given, when given so).
+              rpm:
+                type: number
+                description: rev/min, physical requests only (as given, when given so).
               modes:
                 type: array
                 items:
@@ -1153,6 +1170,12 @@ components:
                       description: Which mode it is (lag 1, flap 2), numbered within its plane at this speed.
                     frequency:
                       type: [number, 'null']
+                    frequency_rad_s:
+                      type: [number, 'null']
+                      description: ω (rad/s), physical requests only.
+                    frequency_hz:
+                      type: [number, 'null']
+                      description: f (Hz), physical requests only.
                     deflection:
                       type: array
                       items:
@@ -1163,12 +1186,16 @@ components:
                       required: [coefficients, rms_residual, describes_mode]
                       properties:
                         coefficients:
-                          type: array
-                          minItems: 5
-                          maxItems: 5
-                          items:
-                            type: number
-                          description: C_2, C_3, C_4, C_5, C_6 (summing to 1).
+                          type: object
+                          additionalProperties: false
+                          required: [C2, C3, C4, C5, C6]
+                          description: C2 … C6 of φ(β) = Σ C_i β^i (summing to 1), numbered as ElastoDyn's BldFl1Sh(2) … (6).
+                          properties:
+                            C2: {type: number}
+                            C3: {type: number}
+                            C4: {type: number}
+                            C5: {type: number}
+                            C6: {type: number}
                         rms_residual:
                           type: number
                         describes_mode:

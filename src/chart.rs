@@ -744,6 +744,18 @@ pub fn significant(x: f64) -> String {
     format!("{x:.decimals$}")
 }
 
+/// `x` rounded to `digits` significant digits, written as the shortest decimal of that value
+/// (`12.1`, `0.9488`, `5`): a speed in a title, as meant rather than as computed.
+pub fn rounded(x: f64, digits: usize) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return short(x);
+    }
+    let value: f64 = format!("{x:.*e}", digits.saturating_sub(1))
+        .parse()
+        .unwrap_or(x);
+    short(value)
+}
+
 /// `x` as the shortest decimal that reads back to it.
 pub fn short(x: f64) -> String {
     format!("{x}")

@@ -390,6 +390,50 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> String {
     sheet.finish()
 }
 
+/// Mode shapes' ElastoDyn polynomials (`?table=polynomials`, with `polynomials: true`): one
+/// line per method, speed and mode, its frequency and the coefficients `C2` … `C6` of
+/// `φ(β) = Σ C_i β^i`, the fit's RMS residual and whether it describes its mode.
+pub fn polynomials(response: &ModeShapesResponse) -> String {
+    let physical = response.parameters.time_scale.is_some();
+    let mut sheet = Sheet::new();
+    let mut header = vec!["method", "speed_ratio [-]"];
+    if physical {
+        header.extend(["angular_speed [rad/s]", "rpm [rev/min]"]);
+    }
+    header.extend(["mode", "label", "omega_bar [-]"]);
+    if physical {
+        header.push("f [Hz]");
+    }
+    header.extend([
+        "C2",
+        "C3",
+        "C4",
+        "C5",
+        "C6",
+        "rms_residual [-]",
+        "describes_mode",
+    ]);
+    sheet.record(header);
+    for set in &response.shapes {
+        for m in &set.modes {
+            let Some(p) = &m.polynomial else { continue };
+            let mut line = vec![set.method.to_string(), number(set.speed_ratio)];
+            if physical {
+                line.extend([cell(set.angular_speed), cell(set.rpm)]);
+            }
+            line.extend([m.mode.to_string(), m.label.clone(), cell(m.frequency)]);
+            if physical {
+                line.push(cell(m.frequency_hz.flatten()));
+            }
+            let c = p.coefficients;
+            line.extend([c.c2, c.c3, c.c4, c.c5, c.c6, p.rms_residual].map(number));
+            line.push(p.describes_mode.to_string());
+            sheet.record(line);
+        }
+    }
+    sheet.finish()
+}
+
 /// A transient: one line per method, model and sample, every series of the JSON.
 pub fn transient(response: &TransientResponse) -> String {
     let mut sheet = Sheet::new();

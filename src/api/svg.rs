@@ -1,6 +1,6 @@
 //! Every SVG answer: the charts drawn from the answers' own data by [`crate::chart`],
 //! axes in the units the request asked for (converted by [`spinmodes_model::units`]). A method keeps its
-//! dash pattern and a mode its colour ([`colour_order`]) in every figure.
+//! dash pattern and a mode its colour ([`crate::chart::colour_order`]) in every figure.
 
 use crate::api::error::ApiError;
 use crate::api::requests::campbell::CampbellStudy;
@@ -9,8 +9,8 @@ use crate::api::response::DiscretizationOut;
 use crate::api::views::transient::TransientResponse;
 use crate::api::views::{CampbellResponse, ModeShapesResponse, SweepResponse};
 use crate::chart::{
-    Chart, Curve, Entry, Guide, Marker, Panel, Stroke, colour_of, mode_colours, render_svg, short,
-    significant,
+    Chart, Curve, Entry, Guide, Marker, Panel, Stroke, colour_of, mode_colours, render_svg,
+    rounded, short, significant,
 };
 use spinmodes_model::Discretization;
 use spinmodes_model::coupled::Coupling;
@@ -283,7 +283,10 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
                 })
                 .collect();
             Panel {
-                title: Some(format!("γ = {}", short(speed))),
+                title: Some(speed_title(
+                    response.shapes.iter().find(|s| s.speed_ratio == speed),
+                    speed,
+                )),
                 curves,
                 ..Panel::default()
             }
@@ -367,4 +370,15 @@ pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
 /// A number as the JSON answer writes it (`5.0`, not `5`), for titles quoting the request.
 fn json_number(x: f64) -> String {
     serde_json::Number::from_f64(x).map_or_else(|| x.to_string(), |n| n.to_string())
+}
+
+/// A mode-shape panel's title: the speed in the unit the request gave it in, to four
+/// significant digits (`12.1 rpm`, `Ω = 1.267 rad/s`, `γ = 0.9488`).
+fn speed_title(set: Option<&crate::api::views::ShapeSet>, speed_ratio: f64) -> String {
+    use spinmodes_model::units::SpeedUnit;
+    match set.map(|s| (s.given_unit, s.angular_speed, s.rpm)) {
+        Some((SpeedUnit::Rpm, _, Some(rpm))) => format!("{} rpm", rounded(rpm, 4)),
+        Some((SpeedUnit::RadS, Some(omega), _)) => format!("Ω = {} rad/s", rounded(omega, 4)),
+        _ => format!("γ = {}", rounded(speed_ratio, 4)),
+    }
 }

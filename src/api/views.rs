@@ -229,6 +229,16 @@ pub struct ShapeSet {
     pub discretization: DiscretizationOut,
     /// `γ`.
     pub speed_ratio: f64,
+    /// `Ω` (rad/s), for a physical request (as given, when given so).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub angular_speed: Option<f64>,
+    /// rev/min, for a physical request (as given, when given so).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rpm: Option<f64>,
+    /// The unit the speeds were given in (`speed_ratio`, `rad_s`, `rpm`): the figures' titles
+    /// quote the speed in it.
+    #[serde(skip)]
+    pub given_unit: spinmodes_model::units::SpeedUnit,
     /// Each mode: its number, frequency and deflection (unit tip deflection).
     pub modes: Vec<ShapeMode>,
 }
@@ -242,6 +252,12 @@ pub struct ShapeMode {
     pub label: String,
     /// `ω̄`, `null` if unstable.
     pub frequency: Option<f64>,
+    /// `ω` (rad/s), for a physical request.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_rad_s: Option<Option<f64>>,
+    /// `f` (Hz), for a physical request.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_hz: Option<Option<f64>>,
     /// `w(β)/w(1)` at the stations.
     pub deflection: Vec<f64>,
     /// With `polynomials: true`: the ElastoDyn polynomial fitted to `deflection`.
@@ -249,11 +265,38 @@ pub struct ShapeMode {
     pub polynomial: Option<PolynomialJson>,
 }
 
+/// The coefficients of `φ(β) = Σ C_i β^i`, named as ElastoDyn's `BldFl1Sh(2)` … `(6)`
+/// (and `BldEdgSh`, `TwFAM1Sh`, …) number them.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct ElastoDynCoefficients {
+    /// `C_2` (`…Sh(2)`).
+    #[serde(rename = "C2")]
+    pub c2: f64,
+    /// `C_3`.
+    #[serde(rename = "C3")]
+    pub c3: f64,
+    /// `C_4`.
+    #[serde(rename = "C4")]
+    pub c4: f64,
+    /// `C_5`.
+    #[serde(rename = "C5")]
+    pub c5: f64,
+    /// `C_6`.
+    #[serde(rename = "C6")]
+    pub c6: f64,
+}
+
+impl From<[f64; 5]> for ElastoDynCoefficients {
+    fn from([c2, c3, c4, c5, c6]: [f64; 5]) -> Self {
+        Self { c2, c3, c4, c5, c6 }
+    }
+}
+
 /// An ElastoDyn mode-shape polynomial ([`spinmodes_model::polynomials`]).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct PolynomialJson {
-    /// `C_2 … C_6`.
-    pub coefficients: [f64; 5],
+    /// `C_2 … C_6`, named.
+    pub coefficients: ElastoDynCoefficients,
     /// RMS of the fit's residual at the stations.
     pub rms_residual: f64,
     /// Whether the polynomial describes its mode: its residual at most
@@ -292,6 +335,7 @@ impl ModeShapesResponse {
     /// their ElastoDyn polynomials when `polynomials`.
     pub fn new(study: &Study, solved: Solved, polynomials: bool) -> Self {
         let stations = spinmodes_model::solve::stations(study.mode_shape_stations);
+        let t = study.time_scale;
         let mut shapes = Vec::new();
         for table in &solved.tables {
             for row in &table.rows {
@@ -309,7 +353,7 @@ impl ModeShapesResponse {
                             .then(|| spinmodes_model::polynomials::fit(&stations, &deflection).ok())
                             .flatten()
                             .map(|p| PolynomialJson {
-                                coefficients: p.coefficients,
+                                coefficients: p.coefficients.into(),
                                 rms_residual: p.rms_residual,
                                 describes_mode: p.describes_mode(),
                             });
@@ -317,6 +361,8 @@ impl ModeShapesResponse {
                             mode: m + 1,
                             label: labels[m].clone(),
                             frequency: frequencies[m],
+                            frequency_rad_s: t.map(|t| frequencies[m].map(|f| t.rad_s(f))),
+                            frequency_hz: t.map(|t| frequencies[m].map(|f| t.hz(f))),
                             deflection,
                             polynomial,
                         }
@@ -326,6 +372,9 @@ impl ModeShapesResponse {
                     method: table.discretization.method(),
                     discretization: DiscretizationOut(table.discretization),
                     speed_ratio: row.speed.speed_ratio,
+                    angular_speed: t.map(|t| row.speed.angular_speed(t)),
+                    rpm: t.map(|t| row.speed.rpm(t)),
+                    given_unit: row.speed.unit,
                     modes,
                 });
             }

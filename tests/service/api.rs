@@ -729,8 +729,11 @@ async fn mode_shape_polynomials_solve_the_constrained_least_squares_problem() {
     for set in answer["shapes"].as_array().unwrap() {
         for mode in set["modes"].as_array().unwrap() {
             let w: Vec<f64> = serde_json::from_value(mode["deflection"].clone()).unwrap();
-            let c: Vec<f64> =
-                serde_json::from_value(mode["polynomial"]["coefficients"].clone()).unwrap();
+            let named = &mode["polynomial"]["coefficients"];
+            let c: Vec<f64> = ["C2", "C3", "C4", "C5", "C6"]
+                .iter()
+                .map(|c| named[c].as_f64().unwrap())
+                .collect();
             assert!((c.iter().sum::<f64>() - 1.0).abs() < 1e-12);
             // KKT: [AᵀA 1; 1ᵀ 0] [c; λ] = [Aᵀw; 1], A the monomials β², …, β⁶.
             let a = |j: usize, i: usize| stations[j].powi(i as i32 + 2);

@@ -91,10 +91,11 @@ async fn its_elastodyn_mode_shapes_are_the_published_polynomials() {
         body["polynomials"] = json!(true);
         let (status, answer) = s.post("/v1/mode-shapes", &body).await;
         assert_eq!(status, 200, "{answer}");
-        let ours: Vec<f64> = serde_json::from_value(
-            answer["shapes"][0]["modes"][0]["polynomial"]["coefficients"].clone(),
-        )
-        .unwrap();
+        let named = &answer["shapes"][0]["modes"][0]["polynomial"]["coefficients"];
+        let ours: Vec<f64> = ["C2", "C3", "C4", "C5", "C6"]
+            .iter()
+            .map(|c| named[c].as_f64().unwrap())
+            .collect();
         let gap = (0..=100)
             .map(|i| {
                 let x = i as f64 / 100.0;
@@ -145,4 +146,64 @@ async fn a_table_answers_the_planes_it_gives_and_needs_only_their_columns() {
     let (status, problem) = s.post("/v1/frequencies", &flap_only).await;
     assert_eq!(status, 422, "{problem}");
     assert_eq!(problem["pointer"], "/sections/0/edge_stiffness");
+}
+
+/// Issue 25 items 2 and 3: `/v1/mode-shapes` in rpm answers as `/v1/frequencies` does (the
+/// speed as given and in rad/s, each mode's frequency in rad/s and Hz, the same numbers as the
+/// frequency table's), names the ElastoDyn coefficients `C2` … `C6` and gives them as CSV
+/// (`?table=polynomials`); the figure's panel says `12.1 rpm`, not `γ = 0.9487505326085254`.
+#[tokio::test]
+async fn mode_shapes_in_rpm_answer_in_units_with_named_polynomials() {
+    let s = Server::start().await;
+    let mut body = blade("flapwise");
+    body["rpm"] = json!([12.1]);
+    body["methods"] = json!([{"method": "fem", "elements": 100}]);
+    body["num_frequencies"] = json!(2);
+    body["polynomials"] = json!(true);
+    let (status, shapes) = s.post("/v1/mode-shapes", &body).await;
+    assert_eq!(status, 200, "{shapes}");
+    let set = &shapes["shapes"][0];
+    assert_eq!(set["rpm"], json!(12.1));
+    assert!(set["angular_speed"].as_f64().unwrap() > 1.26);
+    let mut frequencies = body.clone();
+    frequencies.as_object_mut().unwrap().remove("polynomials");
+    let (_, table) = s.post("/v1/frequencies", &frequencies).await;
+    let row = &table["tables"][0]["rows"][0];
+    for m in 0..2 {
+        let mode = &set["modes"][m];
+        assert_eq!(
+            mode["frequency_hz"], row["frequencies_hz"][m],
+            "{mode:.200}"
+        );
+        assert_eq!(mode["frequency_rad_s"], row["frequencies_rad_s"][m]);
+        let c = &mode["polynomial"]["coefficients"];
+        let sum: f64 = ["C2", "C3", "C4", "C5", "C6"]
+            .iter()
+            .map(|k| c[k].as_f64().unwrap())
+            .sum();
+        assert!((sum - 1.0).abs() < 1e-12, "{c}");
+    }
+    let (status, ct, csv) = s
+        .post_accept("/v1/mode-shapes?table=polynomials", "text/csv", &body)
+        .await;
+    assert_eq!(status, 200, "{csv}");
+    assert!(ct.starts_with("text/csv"), "{ct}");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].contains("C2,C3,C4,C5,C6"), "{}", lines[0]);
+    assert!(lines[0].contains("rpm [rev/min]") && lines[0].contains("f [Hz]"));
+    assert_eq!(lines.len(), 3, "{csv}");
+    let (status, _, svg) = s
+        .post_accept("/v1/mode-shapes", "image/svg+xml", &body)
+        .await;
+    assert_eq!(status, 200);
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let texts: Vec<&str> = doc.descendants().filter_map(|n| n.text()).collect();
+    assert!(texts.iter().any(|t| t.trim() == "12.1 rpm"), "{texts:?}");
+    assert!(!svg.contains("0.9487505"), "a γ of 16 digits in the figure");
+    // The polynomials table needs polynomials: true.
+    body["polynomials"] = json!(false);
+    let (status, _, problem) = s
+        .post_accept("/v1/mode-shapes?table=polynomials", "text/csv", &body)
+        .await;
+    assert_eq!(status, 422, "{problem}");
 }

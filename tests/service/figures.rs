@@ -425,12 +425,16 @@ async fn mode_shape_figures_have_a_panel_per_speed_and_a_colour_per_mode() {
         assert_eq!(figure.panels.len(), 2, "one panel per speed");
         let stations: Vec<f64> = json["stations"].as_array().unwrap().iter().map(f).collect();
         for set in json["shapes"].as_array().unwrap() {
-            let gamma = f(&set["speed_ratio"]);
+            // The panel names the speed in the request's unit (issue 25 item 3).
+            let title = match body.get("rpm") {
+                Some(_) => format!("{} rpm", f(&set["rpm"])),
+                None => format!("γ = {}", f(&set["speed_ratio"])),
+            };
             let panel = figure
                 .panels
                 .iter()
-                .find(|p| p.title.as_deref() == Some(&format!("γ = {gamma}")))
-                .unwrap_or_else(|| panic!("a panel for γ = {gamma}"));
+                .find(|p| p.title.as_deref() == Some(&title))
+                .unwrap_or_else(|| panic!("a panel for {title}"));
             for m in set["modes"].as_array().unwrap() {
                 let data: Vec<(f64, f64)> = stations
                     .iter()

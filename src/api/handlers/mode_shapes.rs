@@ -1,8 +1,10 @@
 //! `POST /v1/mode-shapes` (JSON by default, CSV, SVG).
 
-use axum::extract::State;
+use axum::extract::{Query, State};
 use axum::http::HeaderMap;
 use axum::response::Response;
+
+use serde::Deserialize;
 
 use crate::api::error::ApiError;
 use crate::api::handlers::{Answer, json_sized, respond_with};
@@ -14,19 +16,48 @@ use crate::api::state::AppState;
 use crate::api::views::ModeShapesResponse;
 use crate::api::{csv, svg};
 
-impl Answer for ModeShapesResponse {
+/// Which table the CSV form holds.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CsvTable {
+    /// The deflections, a column per method, speed and mode (default).
+    #[default]
+    Shapes,
+    /// The ElastoDyn polynomials (with `polynomials: true`).
+    Polynomials,
+}
+
+/// The query string.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModeShapesQuery {
+    /// The CSV form's table.
+    #[serde(default)]
+    pub table: CsvTable,
+}
+
+/// The mode shapes and the CSV table asked for.
+pub struct ModeShapesAnswer {
+    response: ModeShapesResponse,
+    table: CsvTable,
+}
+
+impl Answer for ModeShapesAnswer {
     const FORMS: &'static [Format] = &[Format::Json, Format::Csv, Format::Svg];
 
     fn json(&self) -> Result<Vec<u8>, ApiError> {
-        json_sized(self, self.size_hint()).map(String::into_bytes)
+        json_sized(&self.response, self.response.size_hint()).map(String::into_bytes)
     }
 
     fn csv(&self) -> Result<String, ApiError> {
-        Ok(csv::mode_shapes(self))
+        Ok(match self.table {
+            CsvTable::Shapes => csv::mode_shapes(&self.response),
+            CsvTable::Polynomials => csv::polynomials(&self.response),
+        })
     }
 
     fn svg(&self) -> Result<String, ApiError> {
-        svg::mode_shapes(self)
+        svg::mode_shapes(&self.response)
     }
 }
 
@@ -34,9 +65,23 @@ impl Answer for ModeShapesResponse {
 pub async fn handle(
     State(state): State<AppState>,
     headers: HeaderMap,
+    query: Result<Query<ModeShapesQuery>, axum::extract::rejection::QueryRejection>,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
+    let Query(query) = query.map_err(|e| {
+        ApiError::new(
+            axum::http::StatusCode::BAD_REQUEST,
+            "invalid-query",
+            format!("the query string is not valid: {}", e.body_text()),
+        )
+    })?;
     let polynomials = request.polynomials.unwrap_or(false);
+    if query.table == CsvTable::Polynomials && !polynomials {
+        return Err(ApiError::invalid(
+            "/polynomials",
+            "the polynomials table (?table=polynomials) needs polynomials: true",
+        ));
+    }
     respond_with(
         &state,
         &headers,
@@ -45,7 +90,10 @@ pub async fn handle(
         move |study, cache| {
             let solved = spinmodes_model::study::solve(&study, cache)?;
             record_study(&solved);
-            Ok(ModeShapesResponse::new(&study, solved, polynomials))
+            Ok(ModeShapesAnswer {
+                response: ModeShapesResponse::new(&study, solved, polynomials),
+                table: query.table,
+            })
         },
     )
     .await
