@@ -76,6 +76,22 @@ impl ApiError {
         }
     }
 
+    /// The error with `refused` struck from an unknown field's list of expected ones (serde's
+    /// "expected one of `a`, `b`, …"), so that it names only what the endpoint takes.
+    pub fn without_expected(mut self, refused: &[&str]) -> Self {
+        if refused.is_empty() || !self.detail.contains("unknown field") {
+            return self;
+        }
+        if let Some((head, list)) = self.detail.split_once(", expected one of ") {
+            let kept: Vec<&str> = list
+                .split(", ")
+                .filter(|f| !refused.contains(&f.trim_matches('`')))
+                .collect();
+            self.detail = format!("{head}, expected one of {}", kept.join(", "));
+        }
+        self
+    }
+
     /// An error with no particular field.
     pub fn new(status: StatusCode, kind: &'static str, detail: impl Into<String>) -> Self {
         Self {

@@ -14,9 +14,19 @@ use crate::api::state::AppState;
 /// A JSON request body, parsed with the path of any failing field.
 pub struct JsonBody<T>(pub T);
 
+/// A request body type whose endpoints may take only some of its fields (the study body
+/// serves four endpoints): an unknown field's error then lists what the endpoint at the path
+/// takes, not every field of the type.
+pub trait EndpointFields {
+    /// The fields of the type the endpoint at `path` does not take; none by default.
+    fn refused_at(_path: &str) -> Vec<&'static str> {
+        Vec::new()
+    }
+}
+
 impl<T> FromRequest<AppState> for JsonBody<T>
 where
-    T: DeserializeOwned,
+    T: DeserializeOwned + EndpointFields,
 {
     type Rejection = ApiError;
 
@@ -36,6 +46,7 @@ where
                 ));
             }
         }
+        let path = req.uri().path().to_string();
         let body_timeout =
             Duration::from_secs_f64(state.limits.service.body_timeout_seconds.max(0.001));
         let read = tokio::time::timeout(body_timeout, Bytes::from_request(req, state))
@@ -55,7 +66,7 @@ where
                 ApiError::new(
                     StatusCode::PAYLOAD_TOO_LARGE,
                     "body-too-large",
-                    "the request body exceeds the size limit (see /v1/methods, limits.service.max_body_bytes)",
+                    "the request body exceeds the size limit (see /v1/methods, limits.max_body_bytes)",
                 )
             } else {
                 ApiError::new(
@@ -65,7 +76,9 @@ where
                 )
             }
         })?;
-        parse_json(&bytes).map(JsonBody)
+        parse_json(&bytes)
+            .map(JsonBody)
+            .map_err(|e| e.without_expected(&T::refused_at(&path)))
     }
 }
 

@@ -137,6 +137,27 @@ pub struct AxesInput {
 
 objects_only!(StudyRequest, AxesInput);
 
+impl crate::api::json_body::EndpointFields for StudyRequest {
+    /// The endpoint-only fields the endpoint at `path` does not take (its [`Rules`]).
+    fn refused_at(path: &str) -> Vec<&'static str> {
+        let rules = [
+            &frequencies::RULES,
+            &campbell::RULES,
+            &sweep::RULES,
+            &mode_shapes::RULES,
+        ];
+        let Some(rules) = rules.into_iter().find(|r| r.path == path) else {
+            return Vec::new();
+        };
+        StudyRequest::default()
+            .endpoint_fields()
+            .into_iter()
+            .map(|(field, _)| field)
+            .filter(|field| !rules.fields.contains(field))
+            .collect()
+    }
+}
+
 /// The plane of bending asked for: one of [`Bending`]'s, or both families side by side.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]

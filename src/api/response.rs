@@ -155,7 +155,7 @@ impl FrequencyResponse {
                 gradient_index: study.gradient_index,
                 coupling: study.coupling.as_str(),
             },
-            units: Units::default(),
+            units: Units::of(t.is_some()),
             mode_shape_stations: (study.mode_shape_stations > 0)
                 .then(|| spinmodes_model::solve::stations(study.mode_shape_stations)),
             tables,
@@ -295,35 +295,43 @@ pub struct Parameters {
 pub struct Units {
     /// Of `speed_ratio`.
     pub speed_ratio: &'static str,
-    /// Of `angular_speed`.
-    pub angular_speed: &'static str,
-    /// Of `rpm`.
-    pub rpm: &'static str,
+    /// Of `angular_speed` (physical answers only, as the field itself).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub angular_speed: Option<&'static str>,
+    /// Of `rpm` (physical answers only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rpm: Option<&'static str>,
     /// Of `frequencies`.
     pub frequencies: &'static str,
     /// Of `eigenvalues`.
     pub eigenvalues: &'static str,
-    /// Of `frequencies_rad_s`.
-    pub frequencies_rad_s: &'static str,
-    /// Of `frequencies_hz`.
-    pub frequencies_hz: &'static str,
-    /// Of `time_scale`.
-    pub time_scale: &'static str,
+    /// Of `frequencies_rad_s` (physical answers only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequencies_rad_s: Option<&'static str>,
+    /// Of `frequencies_hz` (physical answers only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequencies_hz: Option<&'static str>,
+    /// Of `time_scale` (physical answers only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_scale: Option<&'static str>,
     /// Of `mode_shapes` and `mode_shape_stations`.
     pub mode_shapes: &'static str,
 }
 
-impl Default for Units {
-    fn default() -> Self {
+impl Units {
+    /// The units of the fields an answer carries: the physical ones only when `physical`
+    /// (a dimensionless answer has no `rpm`, `frequencies_hz`, … and lists no unit for them).
+    pub fn of(physical: bool) -> Self {
+        let physical = |unit: &'static str| physical.then_some(unit);
         Self {
             speed_ratio: "1 (γ = Ω T)",
-            angular_speed: "rad/s",
-            rpm: "rev/min",
+            angular_speed: physical("rad/s"),
+            rpm: physical("rev/min"),
             frequencies: "1 (ω̄ = ω T)",
             eigenvalues: "1 (λ = ω̄²; negative = divergence)",
-            frequencies_rad_s: "rad/s",
-            frequencies_hz: "Hz",
-            time_scale: "s",
+            frequencies_rad_s: physical("rad/s"),
+            frequencies_hz: physical("Hz"),
+            time_scale: physical("s"),
             mode_shapes: "1 (deflection, mass-normalised, tip positive; stations β = x/L)",
         }
     }
@@ -596,7 +604,7 @@ mod tests {
                     coupling: "bending",
                     gradient_index: full.then_some(f64::NAN),
                 },
-                units: Units::default(),
+                units: Units::of(true),
                 mode_shape_stations: full.then(|| xs[..50].to_vec()),
                 tables: if full {
                     vec![table("amm"), table("pim")]

@@ -664,3 +664,61 @@ fn the_cli_prints_physical_units_beside_the_dimensionless_ones() {
         "{line}"
     );
 }
+
+/// Issue 25 item 5: an answer lists the units of the fields it carries (a dimensionless one no
+/// `rpm`, `frequencies_hz`, `time_scale`), and an unknown field's error names the fields the
+/// endpoint takes (on `/v1/frequencies`, not `polynomials`, `excitation_orders` or
+/// `gradient_indices`, which it refuses).
+#[tokio::test]
+async fn answers_and_errors_name_only_what_the_endpoint_has() {
+    let s = Server::start().await;
+    let (_, dimensionless) = s
+        .post(
+            "/v1/frequencies",
+            &json!({"dimensionless": {"nu": 1}, "speed_ratios": [1]}),
+        )
+        .await;
+    let units = dimensionless["units"].as_object().unwrap();
+    for absent in [
+        "angular_speed",
+        "rpm",
+        "frequencies_rad_s",
+        "frequencies_hz",
+        "time_scale",
+    ] {
+        assert!(!units.contains_key(absent), "{absent}: {units:?}");
+        assert!(dimensionless["tables"][0]["rows"][0].get(absent).is_none());
+    }
+    let (_, physical) = s.post("/v1/frequencies", &json!({"rpm": [10]})).await;
+    for present in ["rpm", "frequencies_hz", "time_scale"] {
+        assert!(physical["units"].get(present).is_some(), "{present}");
+    }
+    let (status, problem) = s
+        .post("/v1/frequencies", &json!({"polynomial": true}))
+        .await;
+    assert_eq!(status, 422, "{problem}");
+    let detail = problem["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("unknown field `polynomial`") && detail.contains("`reference`"),
+        "{detail}"
+    );
+    for refused in [
+        "polynomials",
+        "excitation_orders",
+        "gradient_indices",
+        "axes",
+    ] {
+        assert!(
+            !detail.contains(&format!("`{refused}`")),
+            "{refused}: {detail}"
+        );
+    }
+    let (_, problem) = s
+        .post("/v1/mode-shapes", &json!({"polynomial": true}))
+        .await;
+    let detail = problem["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("`polynomials`") && !detail.contains("`reference`"),
+        "{detail}"
+    );
+}

@@ -342,7 +342,13 @@ fn solve_line(
     if bytes == tests::PANIC_LINE {
         panic!("a line made to panic, under test");
     }
-    let request: StudyRequest = parse_json(bytes)?;
+    let request: StudyRequest = parse_json(bytes).map_err(|e| {
+        e.without_expected(
+            &<StudyRequest as crate::api::json_body::EndpointFields>::refused_at(
+                frequencies::RULES.path,
+            ),
+        )
+    })?;
     crate::api::handlers::frequencies::answer(&frequencies::study(&request, limits)?, cache)
 }
 

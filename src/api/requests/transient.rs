@@ -230,3 +230,6 @@ impl TransientRequest {
         Ok(study)
     }
 }
+
+/// Every field of the transient body is the transient's own.
+impl crate::api::json_body::EndpointFields for TransientRequest {}
