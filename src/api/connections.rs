@@ -14,7 +14,7 @@
 //! - **shutdown**: a stop signal closes idle connections, lets requests in flight finish for
 //!   `shutdown_grace_seconds`, then drops what is left.
 //!
-//! The phases are kept per connection in [`Connection`]: the socket wrapper [`Watched`] sees
+//! The phases are kept per connection in [`Connection`]: the socket wrapper `Watched` sees
 //! the first byte of a request and every refused write, the service wrapper sees the head
 //! parsed and the answer's last byte go out; a watchdog per connection compares them with the
 //! clock.

@@ -60,6 +60,15 @@ fn not_offered(format: Format) -> ApiError {
     )
 }
 
+/// A query string that failed to parse, as the 400 it is.
+pub fn invalid_query(rejection: axum::extract::rejection::QueryRejection) -> ApiError {
+    ApiError::new(
+        StatusCode::BAD_REQUEST,
+        "invalid-query",
+        format!("the query string is not valid: {}", rejection.body_text()),
+    )
+}
+
 /// The skeleton of every study endpoint: the form negotiated among `A::FORMS` (406 first),
 /// the study built from the request by `study` (422 naming the field), solved by `solve`
 /// through the heavy-work gate with the study's `work` as its budget (`heavy`: always off the

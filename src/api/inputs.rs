@@ -4,7 +4,7 @@
 //!
 //! - a field that is given must hold a value ([`present`]: `null` is refused with its path, so
 //!   a script's missing value is never mistaken for "default");
-//! - an object-valued field must be a JSON object ([`objects_only!`]: serde's derived structs
+//! - an object-valued field must be a JSON object ([`crate::objects_only!`]: serde's derived structs
 //!   would also read an array positionally, so `{"speed_range": [0, 1, 2]}` would mean
 //!   from/to/steps).
 
@@ -31,7 +31,7 @@ where
     T::deserialize(deserializer).map(Some)
 }
 
-/// A type read only from a JSON object: implemented by [`objects_only!`] on top of the
+/// A type read only from a JSON object: implemented by [`crate::objects_only!`] on top of the
 /// struct's derived (`#[serde(remote = "Self")]`) deserializer.
 pub trait FromObject: Sized {
     /// The derived deserializer, fed the object's entries.

@@ -17,7 +17,7 @@ use crate::api::metrics::REQUEST_METRICS;
 pub struct Around {
     /// The time limit per request.
     pub timeout: Duration,
-    /// The longest client request id kept ([`crate::api::limits::Limits::max_request_id_bytes`]).
+    /// The longest client request id kept ([`crate::api::limits::ServiceLimits::max_request_id_bytes`]).
     pub max_request_id_bytes: usize,
     /// The largest body.
     pub max_body_bytes: usize,

@@ -122,7 +122,10 @@ async fn the_csv_form_is_one_long_table_with_a_line_column() {
 }
 
 /// 415 for a body that is not NDJSON; the line past `max_batch_lines` is a 422 and nothing
-/// after it is read or answered.
+/// after it is answered. The rest of a large body (here 6 MiB) is read and dropped before the
+/// answer ends, so that a client that writes its whole body first reads every answer and the
+/// 422, not a reset connection (issue 24 item 5: before, the connection was closed with the
+/// body unread).
 #[tokio::test]
 async fn the_batch_limits_are_enforced_with_clear_errors() {
     let limits = Limits {
@@ -135,12 +138,9 @@ async fn the_batch_limits_are_enforced_with_clear_errors() {
     let s = Server::with(AppState::new(16 << 20, limits)).await;
     let (status, _, problem) = s.post_raw("/v1/batch", "application/json", "{}").await;
     assert_eq!(status, 415, "{problem}");
-    let (status, _, text) = batch(&s, "*/*", "{}\n".repeat(10)).await;
+    let (status, _, text) = batch(&s, "*/*", "{}\n".repeat(2 << 20)).await;
     assert_eq!(status, 200);
-    let lines: Vec<Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines = ndjson(&text);
     assert_eq!(lines.len(), 4, "{text}");
     assert_eq!(lines[3]["line"], 4);
     assert_eq!(lines[3]["status"], 422);
@@ -276,7 +276,12 @@ fn answer_lines(answer: &str) -> Vec<Value> {
         body.push_str(&tail[..size]);
         rest = tail[size..].trim_start_matches("\r\n");
     }
-    body.lines()
+    ndjson(&body)
+}
+
+/// One JSON value a line.
+fn ndjson(text: &str) -> Vec<Value> {
+    text.lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect()
 }
@@ -347,10 +352,7 @@ async fn a_line_over_max_body_bytes_is_413_on_its_line() {
     ] {
         let (status, _, text) = batch(&s, "application/x-ndjson", body).await;
         assert_eq!(status, 200, "{text}");
-        let lines: Vec<Value> = text
-            .lines()
-            .map(|l| serde_json::from_str(l).unwrap())
-            .collect();
+        let lines = ndjson(&text);
         assert_eq!(lines.len(), 2, "{text}");
         assert_eq!(lines[0]["status"], 200, "{text}");
         assert_eq!(
@@ -358,23 +360,6 @@ async fn a_line_over_max_body_bytes_is_413_on_its_line() {
             (json!(2), json!(last))
         );
     }
-}
-
-/// Issue 24 item 5: past `max_batch_lines` the rest of a large body is read and dropped before
-/// the answer ends, so that a client that writes its whole body first reads every answer and
-/// the 422, not a reset connection.
-#[tokio::test]
-async fn past_max_batch_lines_the_answer_survives_a_large_body() {
-    let limits = service_limits(|l| l.max_batch_lines = 3);
-    let s = Server::with(AppState::new(16 << 20, limits)).await;
-    let (status, _, text) = batch(&s, "*/*", "{}\n".repeat(2 << 20)).await;
-    assert_eq!(status, 200);
-    let lines: Vec<Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    assert_eq!(lines.len(), 4, "{text}");
-    assert_eq!(lines[3]["status"], 422);
 }
 
 /// Issue 24 item 2: batch answers are charged to `max_pending_response_bytes` with single

@@ -7,7 +7,7 @@ use axum::response::Response;
 use serde::Deserialize;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::{Answer, json, respond_with};
+use crate::api::handlers::{Answer, invalid_query, json, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
 use crate::api::negotiate::Format;
@@ -74,13 +74,7 @@ pub async fn handle(
     query: Result<Query<CampbellQuery>, axum::extract::rejection::QueryRejection>,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
-    let Query(query) = query.map_err(|e| {
-        ApiError::new(
-            axum::http::StatusCode::BAD_REQUEST,
-            "invalid-query",
-            format!("the query string is not valid: {}", e.body_text()),
-        )
-    })?;
+    let Query(query) = query.map_err(invalid_query)?;
     respond_with(
         &state,
         &headers,

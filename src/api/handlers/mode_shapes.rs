@@ -7,7 +7,7 @@ use axum::response::Response;
 use serde::Deserialize;
 
 use crate::api::error::ApiError;
-use crate::api::handlers::{Answer, json_sized, respond_with};
+use crate::api::handlers::{Answer, invalid_query, json_sized, respond_with};
 use crate::api::json_body::JsonBody;
 use crate::api::metrics::record_study;
 use crate::api::negotiate::Format;
@@ -68,13 +68,7 @@ pub async fn handle(
     query: Result<Query<ModeShapesQuery>, axum::extract::rejection::QueryRejection>,
     JsonBody(request): JsonBody<StudyRequest>,
 ) -> Result<Response, ApiError> {
-    let Query(query) = query.map_err(|e| {
-        ApiError::new(
-            axum::http::StatusCode::BAD_REQUEST,
-            "invalid-query",
-            format!("the query string is not valid: {}", e.body_text()),
-        )
-    })?;
+    let Query(query) = query.map_err(invalid_query)?;
     let polynomials = request.polynomials.unwrap_or(false);
     if query.table == CsvTable::Polynomials && !polynomials {
         return Err(ApiError::invalid(

@@ -26,7 +26,7 @@ pub struct SpeedsInput<'a> {
 
 impl SpeedsInput<'_> {
     /// The speeds, or `default` (speed ratios) when none is given. Each is checked finite,
-    /// non-negative and, as `γ`, within [`Limits::max_speed_ratio`].
+    /// non-negative and, as `γ`, within [`crate::api::limits::ModelLimits::max_speed_ratio`].
     pub fn validate(
         &self,
         time_scale: Option<TimeScale>,

@@ -1,5 +1,5 @@
 //! `POST /v1/mode-shapes`: the common study with shapes always sampled (101 stations by
-//! default), at most [`Limits::max_mode_shape_speeds`] speeds.
+//! default), at most [`crate::api::limits::ServiceLimits::max_mode_shape_speeds`] speeds.
 
 use crate::api::error::ApiError;
 use crate::api::limits::Limits;
