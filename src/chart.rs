@@ -563,8 +563,10 @@ fn draw_panel(
         right - left
     );
     let _ = writeln!(out, "<g clip-path=\"url(#area{index})\">");
-    // Per-revolution lines under the curves, each labelled where it leaves the area.
-    let mut labels = String::new();
+    // Per-revolution lines under the curves, each labelled where it leaves the area; the
+    // labels are placed apart afterwards ([`apart`]) so that none covers another.
+    let mut top_labels: Vec<(f64, f64, &str)> = Vec::new();
+    let mut side_labels: Vec<(f64, f64, &str)> = Vec::new();
     for g in &panel.guides {
         let (x_end, mut y_end) = (x_hi, g.slope * x_hi);
         let mut x_exit = x_end;
@@ -586,17 +588,26 @@ fn draw_panel(
             x.map(x_exit),
             y.map(y_end)
         );
-        let (lx, ly, anchor) = if x_exit < x_end {
-            (x.map(x_exit), top - 3.0, "middle")
+        if x_exit < x_end {
+            top_labels.push((x.map(x_exit), top - 3.0, &g.label));
         } else {
-            (right + 3.0, y.map(y_end) + 4.0, "start")
-        };
-        let _ = writeln!(
-            labels,
-            "<text class=\"excitation-label\" x=\"{lx:.2}\" y=\"{ly:.2}\" font-size=\"12\" \
-             fill=\"#555\" text-anchor=\"{anchor}\">{}</text>",
-            escape(&g.label)
-        );
+            side_labels.push((right + 3.0, y.map(y_end) + 4.0, &g.label));
+        }
+    }
+    // Along the top edge a label needs its width, along the right side its height.
+    let width = |label: &str| text_width(label, GUIDE_FONT);
+    apart(&mut top_labels, 0, |a, b| (width(a) + width(b)) / 2.0 + 2.0);
+    apart(&mut side_labels, 1, |_, _| GUIDE_FONT + 1.0);
+    let mut labels = String::new();
+    for (anchor, placed) in [("middle", &top_labels), ("start", &side_labels)] {
+        for &(lx, ly, label) in placed.iter() {
+            let _ = writeln!(
+                labels,
+                "<text class=\"excitation-label\" x=\"{lx:.2}\" y=\"{ly:.2}\" font-size=\"{GUIDE_FONT}\" \
+                 fill=\"#555\" text-anchor=\"{anchor}\">{}</text>",
+                escape(label)
+            );
+        }
     }
     for c in &panel.curves {
         let mut d = String::new();
@@ -705,6 +716,67 @@ fn draw_legend(out: &mut String, entries: &[Entry], at: &[(f64, f64)], top: f64,
     out.push_str("</g>\n");
 }
 
+/// Font size of a per-revolution line's label.
+const GUIDE_FONT: f64 = 12.0;
+
+/// Spreads labels along one axis (`axis` 0: x, 1: y) so that neighbours are at least
+/// `gap(a, b)` apart, keeping their order: labels that would overlap are stacked as a group
+/// centred where they were (the mean of their places), the others stay put.
+fn apart(labels: &mut [(f64, f64, &str)], axis: usize, gap: impl Fn(&str, &str) -> f64) {
+    let coord = |l: &(f64, f64, &str)| if axis == 0 { l.0 } else { l.1 };
+    labels.sort_by(|a, b| coord(a).total_cmp(&coord(b)));
+    let places: Vec<f64> = labels.iter().map(coord).collect();
+    // Groups of consecutive labels, each laid out at its gaps: (first index, last index, first
+    // position).
+    let mut groups: Vec<(usize, usize, f64)> = Vec::new();
+    let layout = |first: usize, last: usize| -> f64 {
+        // Offsets of the group's labels from its first at their gaps; the first's position
+        // that centres them on the mean of their places.
+        let mut offset = 0.0;
+        let mut sum = 0.0;
+        for k in first..=last {
+            if k > first {
+                offset += gap(labels[k - 1].2, labels[k].2);
+            }
+            sum += places[k] - offset;
+        }
+        sum / (last - first + 1) as f64
+    };
+    let end_of = |first: usize, last: usize, start: f64| -> f64 {
+        start
+            + (first + 1..=last)
+                .map(|k| gap(labels[k - 1].2, labels[k].2))
+                .sum::<f64>()
+    };
+    for i in 0..labels.len() {
+        groups.push((i, i, places[i]));
+        while groups.len() > 1 {
+            let (b_first, b_last, b_start) = groups[groups.len() - 1];
+            let (a_first, a_last, a_start) = groups[groups.len() - 2];
+            if end_of(a_first, a_last, a_start) + gap(labels[a_last].2, labels[b_first].2)
+                <= b_start
+            {
+                break;
+            }
+            groups.truncate(groups.len() - 2);
+            groups.push((a_first, b_last, layout(a_first, b_last)));
+        }
+    }
+    for (first, last, start) in groups {
+        let mut position = start;
+        for k in first..=last {
+            if k > first {
+                position += gap(labels[k - 1].2, labels[k].2);
+            }
+            if axis == 0 {
+                labels[k].0 = position;
+            } else {
+                labels[k].1 = position;
+            }
+        }
+    }
+}
+
 /// The colour order of mode labels: by number, then plane (`flap`, `lag`, `axial`), so that
 /// `lag k` is colour `k - 1` in a one-plane figure, and `flap 1, lag 1, flap 2, …` take the
 /// palette in turn when both planes are drawn.
@@ -763,6 +835,37 @@ pub fn short(x: f64) -> String {
 
 #[cfg(test)]
 mod tests {
+    /// Labels closer than their gap are stacked around their mean, in order; labels far
+    /// enough apart stay where they are (issue 25 item 3: `1×`, `2×`, `3×` 7 px apart in a
+    /// 12 px font).
+    #[test]
+    fn overlapping_labels_are_stacked_around_where_they_were() {
+        let mut labels = vec![
+            (449.0, 315.0, "1×"),
+            (449.0, 308.0, "2×"),
+            (449.0, 301.0, "3×"),
+            (449.0, 100.0, "4×"),
+        ];
+        apart(&mut labels, 1, |_, _| 13.0);
+        let ys: Vec<(f64, &str)> = labels.iter().map(|l| (l.1, l.2)).collect();
+        assert_eq!(
+            ys,
+            [(100.0, "4×"), (295.0, "3×"), (308.0, "2×"), (321.0, "1×")]
+        );
+        let mut top = vec![
+            (100.0, 10.0, "10×"),
+            (104.0, 10.0, "9×"),
+            (300.0, 10.0, "1×"),
+        ];
+        apart(&mut top, 0, |a, b| {
+            (text_width(a, 12.0) + text_width(b, 12.0)) / 2.0 + 2.0
+        });
+        let gap = top[1].0 - top[0].0;
+        assert!(gap >= (text_width("10×", 12.0) + text_width("9×", 12.0)) / 2.0 + 2.0 - 1e-9);
+        assert!(((top[0].0 + top[1].0) / 2.0 - 102.0).abs() < 1e-9);
+        assert_eq!(top[2].0, 300.0);
+    }
+
     use super::*;
 
     #[test]

@@ -18,6 +18,9 @@ pub struct Figure {
     /// `(dash pattern, text)` of the legend's line samples.
     pub legend_strokes: Vec<(Option<String>, String)>,
     pub texts: Vec<String>,
+    /// Every unrotated text's estimated box `(text, left, top, right, bottom)`: its font size
+    /// and anchor as inherited, a character 0.62 em wide (the service's own estimate).
+    pub text_boxes: Vec<(String, f64, f64, f64, f64)>,
 }
 
 /// One plotting area: the tick-fitted maps and what is drawn in it.
@@ -212,6 +215,29 @@ impl Figure {
                 .filter(|n| n.has_tag_name("text"))
                 .filter_map(|n| n.text().map(str::to_string))
                 .collect(),
+            text_boxes: root
+                .descendants()
+                .filter(|n| n.has_tag_name("text"))
+                .filter(|n| n.ancestors().all(|a| a.attribute("transform").is_none()))
+                .filter_map(|n| {
+                    let inherited = |name: &str| {
+                        n.ancestors()
+                            .find_map(|a| a.attribute(name).map(str::to_string))
+                    };
+                    let text = n.text()?.to_string();
+                    let font: f64 = inherited("font-size")
+                        .map_or(Ok(16.0), |f| f.parse())
+                        .ok()?;
+                    let width = text.chars().count() as f64 * 0.62 * font;
+                    let (x, y) = (number(n, "x"), number(n, "y"));
+                    let left = match inherited("text-anchor").as_deref() {
+                        Some("middle") => x - width / 2.0,
+                        Some("end") => x - width,
+                        _ => x,
+                    };
+                    Some((text, left, y - 0.75 * font, left + width, y + 0.2 * font))
+                })
+                .collect(),
         }
     }
 
@@ -274,6 +300,14 @@ impl Figure {
                     .any(|(d, text)| text == method && d == dash),
                 "the legend draws {method} as the curves do"
             );
+        }
+        // No label covers another (issue 25 item 3: per-revolution labels 7 px apart in a
+        // 12 px font overlapped).
+        for (i, a) in self.text_boxes.iter().enumerate() {
+            for b in &self.text_boxes[i + 1..] {
+                let overlap = a.1 < b.3 && b.1 < a.3 && a.2 < b.4 && b.2 < a.4;
+                assert!(!overlap, "the labels {a:?} and {b:?} overlap");
+            }
         }
     }
 }
@@ -517,4 +551,31 @@ pub fn table_sections() -> Value {
                    "flap_stiffness": 1.0e5, "edge_stiffness": 1.2e5})
         })
         .collect()
+}
+
+/// Issue 25 item 3: the NREL 5-MW blade's Campbell diagram (0–15 rpm, three per-revolution
+/// lines, both families of its table) draws its `1×`, `2×`, `3×` labels apart. They end 7 px
+/// apart at the right edge, and were drawn over each other in a 12 px font.
+#[tokio::test]
+async fn the_blades_campbell_labels_do_not_collide() {
+    let s = Server::start().await;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/nrel5mw_blade.json"
+    ))
+    .unwrap();
+    let mut body: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let object = body.as_object_mut().unwrap();
+    for field in ["bending", "rpm"] {
+        object.remove(field);
+    }
+    body["rpm_range"] = json!({"from": 0, "to": 15, "steps": 31});
+    body["excitation_orders"] = json!([1, 2, 3]);
+    body["axes"] = json!({"frequency": "hz", "speed": "rpm"});
+    body["methods"] = json!([{"method": "fem", "elements": 60}]);
+    let (status, _, svg) = s.post_accept("/v1/campbell", "image/svg+xml", &body).await;
+    assert_eq!(status, 200, "{svg}");
+    let figure = Figure::parse(&svg);
+    assert_eq!(figure.panels[0].excitation_labels.len(), 3, "{svg}");
+    figure.assert_layout();
 }
