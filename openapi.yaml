@@ -908,6 +908,20 @@ components:
           type: string
           enum: [speed_ratio, rad_s, rpm]
           default: speed_ratio
+        frequency_limits:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items:
+            type: number
+          description: The figure's frequency axis [from, to] in its unit (from below to; 422 otherwise); absent, the data's range from zero. The SVG form only (the JSON and CSV carry every number); clips what lies outside.
+        speed_limits:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items:
+            type: number
+          description: The figure's speed axis [from, to] in its unit; absent, the data's range. Not on the gradient-index sweep (its x axis is N).
     CampbellResponse:
       allOf:
         - $ref: '#/components/schemas/FrequencyResponse'

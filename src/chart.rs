@@ -171,6 +171,10 @@ pub struct Chart {
     pub legend: Vec<Entry>,
     /// Whether the y axis starts at zero (frequencies) or at the data (shapes, histories).
     pub y_from_zero: bool,
+    /// The x axis's range, when given (else the data's); what lies outside is clipped.
+    pub x_limits: Option<[f64; 2]>,
+    /// Every panel's y range, when given (else each panel's data, widened to whole ticks).
+    pub y_limits: Option<[f64; 2]>,
 }
 
 /// A linear map from data to canvas units.
@@ -433,7 +437,9 @@ fn legend_layout(entries: &[Entry], top: f64) -> (Vec<(f64, f64)>, f64) {
 
 /// Draws the chart as an SVG document (module docs for what it holds to).
 pub fn render_svg(chart: &Chart) -> String {
-    let (x_lo, x_hi) = x_range(&chart.panels);
+    let (x_lo, x_hi) = chart
+        .x_limits
+        .map_or_else(|| x_range(&chart.panels), |[lo, hi]| (lo, hi));
     let panel_block = |p: &Panel| {
         PANEL_HEIGHT
             + AXIS_HEIGHT
@@ -497,7 +503,9 @@ fn draw_panel(
     (x_lo, x_hi): (f64, f64),
 ) {
     let (left, right, bottom) = (MARGIN_LEFT, WIDTH - MARGIN_RIGHT, top + PANEL_HEIGHT);
-    let (y_lo, y_hi) = y_range(panel, chart.y_from_zero);
+    let (y_lo, y_hi) = chart
+        .y_limits
+        .map_or_else(|| y_range(panel, chart.y_from_zero), |[lo, hi]| (lo, hi));
     let x = Axis {
         lo: x_lo,
         hi: x_hi,

@@ -133,6 +133,12 @@ pub struct AxesInput {
     /// The speed axis (default `speed_ratio`).
     #[serde(default, deserialize_with = "present")]
     pub speed: Option<SpeedUnit>,
+    /// The frequency axis's `[from, to]` in its unit (default: the data's range from zero).
+    #[serde(default, deserialize_with = "present")]
+    pub frequency_limits: Option<[f64; 2]>,
+    /// The speed axis's `[from, to]` in its unit (default: the data's range).
+    #[serde(default, deserialize_with = "present")]
+    pub speed_limits: Option<[f64; 2]>,
 }
 
 objects_only!(StudyRequest, AxesInput);
@@ -203,6 +209,10 @@ pub struct Axes {
     pub frequency: FrequencyUnit,
     /// Speed axis.
     pub speed: SpeedUnit,
+    /// The frequency axis's drawn range, when asked.
+    pub frequency_limits: Option<[f64; 2]>,
+    /// The speed axis's drawn range, when asked.
+    pub speed_limits: Option<[f64; 2]>,
 }
 
 impl StudyRequest {
@@ -628,6 +638,24 @@ impl StudyRequest {
                 ));
             }
         }
-        Ok(Axes { frequency, speed })
+        for (field, limits) in [
+            ("frequency_limits", axes.frequency_limits),
+            ("speed_limits", axes.speed_limits),
+        ] {
+            if let Some([from, to]) = limits
+                && !(from.is_finite() && to.is_finite() && from < to)
+            {
+                return Err(ApiError::invalid(
+                    format!("/axes/{field}"),
+                    format!("must be [from, to], finite, from below to; got [{from}, {to}]"),
+                ));
+            }
+        }
+        Ok(Axes {
+            frequency,
+            speed,
+            frequency_limits: axes.frequency_limits,
+            speed_limits: axes.speed_limits,
+        })
     }
 }

@@ -114,6 +114,8 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
         }],
         legend,
         y_from_zero: true,
+        x_limits: axes.speed_limits,
+        y_limits: axes.frequency_limits,
     }))
 }
 
@@ -236,6 +238,8 @@ pub fn sweep(sweep: &SweepStudy, response: &SweepResponse) -> Result<String, Api
         panels,
         legend,
         y_from_zero: true,
+        x_limits: None,
+        y_limits: sweep.axes.frequency_limits,
     }))
 }
 
@@ -301,6 +305,8 @@ pub fn mode_shapes(response: &ModeShapesResponse) -> Result<String, ApiError> {
         panels,
         legend,
         y_from_zero: false,
+        x_limits: None,
+        y_limits: None,
     }))
 }
 
@@ -364,6 +370,8 @@ pub fn transient(response: &TransientResponse) -> Result<String, ApiError> {
         }],
         legend,
         y_from_zero: false,
+        x_limits: None,
+        y_limits: None,
     }))
 }
 

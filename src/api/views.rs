@@ -91,6 +91,12 @@ pub struct AxesOut {
     pub speed: &'static str,
     /// The frequency axis: `dimensionless`, `hz` or `rad_s`.
     pub frequency: &'static str,
+    /// The frequency axis's drawn `[from, to]`, when asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_limits: Option<[f64; 2]>,
+    /// The speed axis's drawn `[from, to]`, when asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speed_limits: Option<[f64; 2]>,
 }
 
 /// The data behind a Campbell diagram.
@@ -193,6 +199,8 @@ impl CampbellResponse {
             axes: AxesOut {
                 speed: axes.speed.as_str(),
                 frequency: axes.frequency.as_str(),
+                frequency_limits: axes.frequency_limits,
+                speed_limits: axes.speed_limits,
             },
             excitation,
             tracking,

@@ -579,3 +579,59 @@ async fn the_blades_campbell_labels_do_not_collide() {
     assert_eq!(figure.panels[0].excitation_labels.len(), 3, "{svg}");
     figure.assert_layout();
 }
+
+/// Issue 25 item 3: `axes.frequency_limits` and `axes.speed_limits` set the figure's axes in
+/// their units (the NREL blade's first modes and crossings live in the bottom 10 % of the
+/// default range): every tick lies within them and the plot area spans them; curves outside
+/// are clipped; the JSON echoes them; a reversed range is a 422 naming the field.
+#[tokio::test]
+async fn campbell_axes_take_limits() {
+    let s = Server::start().await;
+    let body = json!({"rpm_range": {"from": 0, "to": 200, "steps": 21}, "num_frequencies": 3,
+                      "excitation_orders": [1, 2, 3],
+                      "axes": {"speed": "rpm", "frequency": "hz",
+                               "speed_limits": [50, 150], "frequency_limits": [0, 2]}});
+    let (status, json) = s.post("/v1/campbell", &body).await;
+    assert_eq!(status, 200, "{json}");
+    assert_eq!(json["axes"]["frequency_limits"], json!([0.0, 2.0]));
+    let (_, _, svg) = s.post_accept("/v1/campbell", "image/svg+xml", &body).await;
+    let figure = Figure::parse(&svg);
+    figure.assert_layout();
+    let panel = &figure.panels[0];
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let ticks = |class: &str| -> Vec<f64> {
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some(class))
+            .filter_map(|g| g.descendants().find_map(|t| t.text()?.parse().ok()))
+            .collect()
+    };
+    for (class, [lo, hi]) in [("x-tick", [50.0, 150.0]), ("y-tick", [0.0, 2.0])] {
+        let values = ticks(class);
+        assert!(values.len() >= 3, "{class}: {values:?}");
+        assert!(
+            values.iter().all(|v| (lo..=hi).contains(v)),
+            "{class}: {values:?}"
+        );
+    }
+    // The plot area's edges are the limits (x = a + b·value, fitted to the ticks).
+    let area = doc
+        .descendants()
+        .find(|n| n.attribute("class") == Some("plot-area"))
+        .unwrap();
+    let left: f64 = area.attribute("x").unwrap().parse().unwrap();
+    let width: f64 = area.attribute("width").unwrap().parse().unwrap();
+    let (a, b) = panel.x;
+    assert!(
+        (a + b * 50.0 - left).abs() < 0.05 && (a + b * 150.0 - (left + width)).abs() < 0.05,
+        "{:?} against {left} + {width}",
+        panel.x
+    );
+    let mut reversed = body.clone();
+    reversed["axes"]["frequency_limits"] = json!([2, 0]);
+    let (status, problem) = s.post("/v1/campbell", &reversed).await;
+    assert_eq!(
+        (status, &problem["pointer"]),
+        (422, &json!("/axes/frequency_limits")),
+        "{problem}"
+    );
+}

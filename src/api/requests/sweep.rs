@@ -58,6 +58,12 @@ pub fn study(request: &StudyRequest, limits: &Limits) -> Result<SweepStudy, ApiE
     }
     let base = request.study(&RULES, limits, None)?;
     let axes = request.axes(&base)?;
+    if axes.speed_limits.is_some() {
+        return Err(ApiError::invalid(
+            "/axes/speed_limits",
+            "the sweep's x axis is the gradient index, not a speed: give frequency_limits only",
+        ));
+    }
     let (indices, pointer) = match (&request.gradient_indices, &request.gradient_index_range) {
         (Some(_), Some(_)) => {
             return Err(ApiError::invalid(
