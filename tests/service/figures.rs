@@ -155,7 +155,8 @@ impl Figure {
                             (
                                 number(c, "cx"),
                                 number(c, "cy"),
-                                c.attribute("data-order").unwrap().to_string(),
+                                // A transient's divergence marks carry no order.
+                                c.attribute("data-order").unwrap_or_default().to_string(),
                                 c.attribute("data-label").unwrap().to_string(),
                             )
                         })
@@ -526,18 +527,43 @@ async fn sweep_and_transient_figures_draw_their_data() {
     let (_, _, svg) = s.post_accept("/v1/transient", "image/svg+xml", &body).await;
     let figure = Figure::parse(&svg);
     figure.assert_layout();
-    let panel = &figure.panels[0];
+    // Issue 25 item 3: a panel per series the JSON has, each on its own scale; a diverging
+    // history (the zero-order model) does not set the scale, and its last point is marked.
+    // Before, one panel drew the transverse deflection only, flattened by the divergence.
     let histories = json["histories"].as_array().unwrap();
-    assert_eq!(panel.curves.len(), histories.len());
-    for (h, curve) in histories.iter().zip(&panel.curves) {
-        let data: Vec<(f64, f64)> = h["time"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(f)
-            .zip(h["tip_transverse"].as_array().unwrap().iter().map(f))
-            .collect();
-        assert_points(panel, &curve.runs[0], &data, h["model"].as_str().unwrap());
+    let series = [
+        ("tip_transverse", "tip transverse deflection [m]", 1.0),
+        ("tip_axial", "tip axial deformation [mm]", 1e3),
+        (
+            "tip_transverse_velocity",
+            "tip transverse velocity [m/s]",
+            1.0,
+        ),
+        ("tip_foreshortening", "tip foreshortening [mm]", 1e3),
+    ];
+    assert_eq!(figure.panels.len(), series.len());
+    let diverged: Vec<&Value> = histories.iter().filter(|h| h["diverged"] == true).collect();
+    assert!(!diverged.is_empty(), "the zero-order model diverges here");
+    for ((key, title, scale), panel) in series.iter().zip(&figure.panels) {
+        assert_eq!(panel.title.as_deref(), Some(*title));
+        assert_eq!(panel.curves.len(), histories.len());
+        for (h, curve) in histories.iter().zip(&panel.curves) {
+            let data: Vec<(f64, f64)> = h["time"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(f)
+                .zip(h[key].as_array().unwrap().iter().map(|v| f(v) * scale))
+                .collect();
+            // A diverged history is drawn while it stays within the scale: its first points.
+            let data = &data[..curve.runs[0].len().min(data.len())];
+            assert_points(panel, &curve.runs[0], data, h["model"].as_str().unwrap());
+        }
+        assert_eq!(
+            panel.crossings.len(),
+            diverged.len(),
+            "{title}: a mark per divergence"
+        );
     }
 }
 
