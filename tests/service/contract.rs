@@ -722,3 +722,40 @@ async fn answers_and_errors_name_only_what_the_endpoint_has() {
         "{detail}"
     );
 }
+
+/// Issue 25 item 5: `docs/figures/` holds a render of every README example that writes an SVG
+/// and nothing else (`docs/figures/render.sh` runs those very commands), so the README's claim
+/// that its examples are rendered there stays true.
+#[test]
+fn docs_figures_are_the_readmes_examples() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = include_str!("../../README.md");
+    let mut examples: Vec<String> = readme
+        .split("-o ")
+        .skip(1)
+        .filter_map(|rest| rest.split_whitespace().next())
+        .filter_map(|file| file.strip_suffix(".svg"))
+        .map(str::to_string)
+        .collect();
+    examples.sort();
+    examples.dedup();
+    assert!(examples.len() >= 5, "{examples:?}");
+    let mut rendered: Vec<String> = std::fs::read_dir(root.join("docs/figures"))
+        .unwrap()
+        .filter_map(|e| {
+            let name = e.unwrap().file_name().to_string_lossy().to_string();
+            name.strip_suffix(".png").map(str::to_string)
+        })
+        .collect();
+    rendered.sort();
+    assert_eq!(
+        rendered, examples,
+        "docs/figures/*.png against the README's -o NAME.svg"
+    );
+    for name in &examples {
+        assert!(
+            root.join(format!("docs/figures/{name}.svg")).exists(),
+            "{name}.svg"
+        );
+    }
+}
