@@ -759,3 +759,50 @@ fn docs_figures_are_the_readmes_examples() {
         );
     }
 }
+
+#[tokio::test]
+async fn every_route_is_in_the_spec_and_answers_it() {
+    let s = Server::start().await;
+    let spec = spec();
+    let paths: Vec<&String> = spec["paths"].as_object().unwrap().keys().collect();
+    let expected = [
+        "/",
+        "/v1/frequencies",
+        "/v1/batch",
+        "/v1/campbell",
+        "/v1/sweeps/gradient-index",
+        "/v1/mode-shapes",
+        "/v1/transient",
+        "/v1/methods",
+        "/healthz",
+        "/metrics",
+        "/openapi.yaml",
+    ];
+    assert_eq!(paths.len(), expected.len());
+    for p in expected {
+        assert!(spec["paths"].get(p).is_some(), "{p} not in openapi.yaml");
+    }
+    let methods: Value = s.get_json("/v1/methods").await;
+    assert_conforms("MethodsResponse", &methods);
+    assert_eq!(methods["limits"]["max_elements"], 10_000);
+    let health: Value = s.get_json("/healthz").await;
+    assert_eq!(health["status"], "ok");
+    let page = s.client.get(s.url("/")).send().await.unwrap();
+    assert_eq!(page.headers()["content-type"], "text/html; charset=utf-8");
+    assert_eq!(page.text().await.unwrap(), spinmodes::api::PAGE_HTML);
+    let yaml = s.client.get(s.url("/openapi.yaml")).send().await.unwrap();
+    assert_eq!(yaml.headers()["content-type"], "application/yaml");
+    assert_eq!(
+        yaml.text().await.unwrap(),
+        std::fs::read_to_string("openapi.yaml").unwrap()
+    );
+    // The spec's limits are the server's limits.
+    let spec_elements =
+        &spec["components"]["schemas"]["Method"]["oneOf"][1]["properties"]["elements"]["maximum"];
+    assert_eq!(spec_elements, &methods["limits"]["max_elements"]);
+    let spec_nodes =
+        &spec["components"]["schemas"]["Method"]["oneOf"][2]["properties"]["nodes"]["maximum"];
+    assert_eq!(spec_nodes, &methods["limits"]["max_nodes"]);
+    let spec_speeds = &spec["components"]["schemas"]["SpeedList"]["maxItems"];
+    assert_eq!(spec_speeds, &methods["limits"]["max_speeds"]);
+}

@@ -1,16 +1,20 @@
 //! The HTTP service's tests, in one crate: the real server on loopback, driven as its users
 //! drive it, with bodies validated against `openapi.yaml`.
 
-mod api;
 mod batch;
 mod blade;
+mod cache;
 mod connections;
 mod contract;
+mod errors;
 mod figures;
+mod frequencies;
 mod hostile;
+mod mode_shapes;
 mod overload;
 mod server;
 mod shutdown;
 mod tracking;
+mod transient;
 mod views;
 mod work;
