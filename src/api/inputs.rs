@@ -61,7 +61,7 @@ impl<'de, T: FromObject> serde::de::Visitor<'de> for ObjectVisitor<T> {
 
 /// Gives each listed struct (which derives `Deserialize` with `#[serde(remote = "Self")]`) a
 /// `Deserialize` that takes a JSON object and nothing else. Every object-valued input type
-/// goes through this; `tests/service/api.rs` posts an array in place of every object that
+/// goes through this; `tests/service/contract.rs` posts an array in place of every object that
 /// `openapi.yaml` declares.
 #[macro_export]
 macro_rules! objects_only {
