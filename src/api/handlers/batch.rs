@@ -88,7 +88,7 @@ pub async fn handle(
             }
             drop(held);
             let piece = answers.recv().await?.await.ok()?;
-            Some((Ok(piece.bytes), (None, answers, cancel, piece.charge)))
+            Some((Ok(piece.bytes), (None, answers, cancel, Some(piece.charge))))
         },
     );
     Ok(respond(format, Body::from_stream(stream)))
@@ -101,7 +101,7 @@ type Line = (usize, Result<Vec<u8>, ApiError>);
 /// hyper has taken the bytes.
 struct Piece {
     bytes: Bytes,
-    charge: Option<Charge>,
+    charge: Charge,
 }
 
 /// How the reading of a batch ended.
@@ -313,7 +313,7 @@ fn answer_piece(lines: Vec<Line>, state: &AppState, format: Format) -> Piece {
     }
     Piece {
         bytes: Bytes::from(out),
-        charge: Some(state.pending.charge_of(charged)),
+        charge: state.pending.charge_of(charged),
     }
 }
 
