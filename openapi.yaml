@@ -914,7 +914,7 @@ components:
           maxItems: 2
           items:
             type: number
-          description: The figure's frequency axis [from, to] in its unit (from below to; 422 otherwise); absent, the data's range from zero. The SVG form only (the JSON and CSV carry every number); clips what lies outside.
+          description: The figure's frequency axis [from, to] in its unit (from below to, their difference finite; 422 otherwise); absent, the data's range from zero. The SVG form only (the JSON and CSV carry every number); clips what lies outside.
         speed_limits:
           type: array
           minItems: 2

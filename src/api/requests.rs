@@ -643,11 +643,14 @@ impl StudyRequest {
             ("speed_limits", axes.speed_limits),
         ] {
             if let Some([from, to]) = limits
-                && !(from.is_finite() && to.is_finite() && from < to)
+                && !(from < to && (to - from).is_finite())
             {
                 return Err(ApiError::invalid(
                     format!("/axes/{field}"),
-                    format!("must be [from, to], finite, from below to; got [{from}, {to}]"),
+                    format!(
+                        "must be [from, to], from below to and their difference finite; got \
+                         [{from}, {to}]"
+                    ),
                 ));
             }
         }

@@ -652,12 +652,15 @@ async fn campbell_axes_take_limits() {
         "{:?} against {left} + {width}",
         panel.x
     );
-    let mut reversed = body.clone();
-    reversed["axes"]["frequency_limits"] = json!([2, 0]);
-    let (status, problem) = s.post("/v1/campbell", &reversed).await;
-    assert_eq!(
-        (status, &problem["pointer"]),
-        (422, &json!("/axes/frequency_limits")),
-        "{problem}"
-    );
+    // Reversed, empty, or too wide for a finite span.
+    for bad in [json!([2, 0]), json!([1, 1]), json!([-1e308, 1e308])] {
+        let mut refused = body.clone();
+        refused["axes"]["frequency_limits"] = bad;
+        let (status, problem) = s.post("/v1/campbell", &refused).await;
+        assert_eq!(
+            (status, &problem["pointer"]),
+            (422, &json!("/axes/frequency_limits")),
+            "{problem}"
+        );
+    }
 }
