@@ -18,6 +18,7 @@ pub mod middleware;
 pub mod negotiate;
 pub mod requests;
 pub mod response;
+pub mod serve;
 pub mod state;
 pub mod svg;
 pub mod views;

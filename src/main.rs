@@ -4,16 +4,15 @@
 use std::io::Read;
 use std::net::SocketAddr;
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::time::Duration;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use spinmodes::api::connections::{Registry, Ticket, raise_open_file_limit};
+use spinmodes::api::connections::raise_open_file_limit;
 use spinmodes::api::json_body::parse_json;
 use spinmodes::api::limits::{Limits, ServiceLimits};
 use spinmodes::api::requests::{StudyRequest, frequencies};
 use spinmodes::api::response::FrequencyResponse;
-use spinmodes::api::{AppState, CorsPolicy, app};
+use spinmodes::api::serve::serve_blocking;
+use spinmodes::api::{AppState, CorsPolicy};
 use spinmodes_model::cache::ModelCache;
 
 /// mimalloc instead of the system allocator: a request allocates and frees many small buffers
@@ -234,22 +233,9 @@ fn serve(args: ServeArgs) -> ExitCode {
     } else {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     };
-    // The acceptor and the signal handlers run here; each worker thread runs its own
-    // single-threaded runtime and serves the connections handed to it, so that a request is
-    // read, solved and answered on one thread with no hand-off between threads (a connection
-    // is handed over once, round robin). Heavy requests still go to a blocking pool, bounded by
-    // the shared gates in the state.
-    let runtime = match tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-    {
-        Ok(rt) => rt,
-        Err(err) => {
-            eprintln!("spinmodes: cannot start the runtime: {err}");
-            return ExitCode::FAILURE;
-        }
-    };
-    let listener = match runtime.block_on(tokio::net::TcpListener::bind(args.addr)) {
+    // The acceptor and the signal handlers run here, the connections on worker threads of
+    // their own (`spinmodes::api::serve`, the path the tests drive too).
+    let listener = match std::net::TcpListener::bind(args.addr) {
         Ok(l) => l,
         Err(err) => {
             tracing::error!(addr = %args.addr, "cannot bind: {err}");
@@ -262,27 +248,7 @@ fn serve(args: ServeArgs) -> ExitCode {
         args.limits(open_files),
         args.cors_origins.clone(),
     );
-    let registry = Registry::new(&state.limits);
-    let grace = registry.grace();
-    let router = app(state.clone());
-    let (stop, stopped) = tokio::sync::watch::channel(false);
-    let mut queues = Vec::with_capacity(threads);
-    let mut handles = Vec::with_capacity(threads);
-    for i in 0..threads {
-        let (queue, connections) = tokio::sync::mpsc::unbounded_channel();
-        let (registry, router, stopped) = (registry.clone(), router.clone(), stopped.clone());
-        let spawned = std::thread::Builder::new()
-            .name(format!("spinmodes-worker-{i}"))
-            .spawn(move || serve_connections(connections, registry, router, stopped));
-        match spawned {
-            Ok(handle) => handles.push(handle),
-            Err(err) => {
-                eprintln!("spinmodes: cannot start a worker thread: {err}");
-                return ExitCode::FAILURE;
-            }
-        }
-        queues.push(queue);
-    }
+    let grace = state.limits.service.shutdown_grace_seconds;
     let addr = listener.local_addr().map_or(args.addr, |a| a);
     tracing::info!(
         addr = %addr,
@@ -291,91 +257,16 @@ fn serve(args: ServeArgs) -> ExitCode {
         max_connections = state.limits.service.max_connections,
         "spinmodes listening"
     );
-    runtime.block_on(async move {
-        let accept = async {
-            let mut next = 0;
-            loop {
-                match listener.accept().await {
-                    Ok((tcp, _)) => {
-                        let Some(ticket) = registry.admit_or_refuse(&tcp) else {
-                            continue;
-                        };
-                        // Re-registered with the worker's own reactor there.
-                        if let Ok(tcp) = tcp.into_std() {
-                            let _ = queues[next % queues.len()].send((tcp, ticket));
-                            next += 1;
-                        }
-                    }
-                    // Out of descriptors and the like: back off, as axum's own listener does.
-                    Err(err) => {
-                        tracing::warn!("accept failed: {err}");
-                        tokio::time::sleep(Duration::from_millis(50)).await;
-                    }
-                }
-            }
-        };
-        tokio::select! {
-            () = accept => {}
-            () = shutdown_signal() => {}
+    match serve_blocking(listener, state, threads, shutdown_signal()) {
+        Ok(()) => {
+            tracing::info!(grace_seconds = grace, "shut down cleanly");
+            ExitCode::SUCCESS
         }
-        // Leaving here drops the listener (new connections are refused from now on) and the
-        // queues (the workers take no more).
-        let _ = stop.send(true);
-    });
-    let mut code = ExitCode::SUCCESS;
-    for handle in handles {
-        match handle.join() {
-            Ok(Ok(())) => {}
-            Ok(Err(err)) => {
-                tracing::error!("server error: {err}");
-                code = ExitCode::FAILURE;
-            }
-            Err(_) => code = ExitCode::FAILURE,
+        Err(err) => {
+            tracing::error!("server error: {err}");
+            ExitCode::FAILURE
         }
     }
-    if code == ExitCode::SUCCESS {
-        tracing::info!(grace_seconds = grace.as_secs_f64(), "shut down cleanly");
-    }
-    code
-}
-
-/// A connection handed to a worker thread, with its place in the registry.
-type Handed = (std::net::TcpStream, Ticket);
-
-/// One worker: a single-threaded runtime serving `router` on the connections handed to it
-/// (each under the registry's timeouts) until the acceptor stops; then each connection closes
-/// when idle or at the end of the grace period. Solves still running on its blocking pool
-/// are left to stop on their own.
-fn serve_connections(
-    mut connections: tokio::sync::mpsc::UnboundedReceiver<Handed>,
-    registry: Arc<Registry>,
-    router: axum::Router,
-    stopped: tokio::sync::watch::Receiver<bool>,
-) -> std::io::Result<()> {
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()?;
-    runtime.block_on(async move {
-        let mut tasks = tokio::task::JoinSet::new();
-        loop {
-            tokio::select! {
-                handed = connections.recv() => {
-                    let Some((tcp, ticket)) = handed else { break };
-                    match tokio::net::TcpStream::from_std(tcp) {
-                        Ok(tcp) => {
-                            let serve = registry.clone().serve(ticket, tcp, router.clone(), stopped.clone());
-                            tasks.spawn(serve);
-                        }
-                        Err(err) => tracing::warn!("cannot take a connection: {err}"),
-                    }
-                }
-                Some(_) = tasks.join_next() => {}
-            }
-        }
-        while tasks.join_next().await.is_some() {}
-    });
-    runtime.shutdown_timeout(Duration::from_millis(100));
-    Ok(())
 }
 
 /// Resolves on SIGINT or SIGTERM; in-flight requests then finish before the process exits.

@@ -210,39 +210,6 @@ impl Registry {
         ticket
     }
 
-    /// Accepts connections on `listener` and serves `app` on each, on this runtime, until
-    /// `stop` turns true; then waits for the connections (each bounded by the grace period).
-    /// The service binary spreads connections over per-thread runtimes instead; tests and
-    /// embedders use this.
-    pub async fn run(
-        self: Arc<Self>,
-        listener: tokio::net::TcpListener,
-        app: Router,
-        stop: watch::Receiver<bool>,
-    ) {
-        let mut tasks = tokio::task::JoinSet::new();
-        let mut stopping = stop.clone();
-        loop {
-            tokio::select! {
-                accepted = listener.accept() => match accepted {
-                    Ok((tcp, _)) => {
-                        if let Some(ticket) = self.admit_or_refuse(&tcp) {
-                            tasks.spawn(self.clone().serve(ticket, tcp, app.clone(), stop.clone()));
-                        }
-                    }
-                    Err(err) => {
-                        tracing::warn!("accept failed: {err}");
-                        tokio::time::sleep(Duration::from_millis(50)).await;
-                    }
-                },
-                Some(_) = tasks.join_next() => {}
-                () = stopped(&mut stopping) => break,
-            }
-        }
-        drop(listener);
-        while tasks.join_next().await.is_some() {}
-    }
-
     fn verdict(&self, c: &Connection) -> Verdict {
         let now = c.now();
         let since = c.since.load(Ordering::Relaxed);

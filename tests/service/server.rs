@@ -2,9 +2,9 @@
 #![allow(dead_code)]
 
 use serde_json::Value;
-use spinmodes::api::connections::Registry;
+use spinmodes::api::AppState;
 use spinmodes::api::limits::Limits;
-use spinmodes::api::{AppState, app};
+use spinmodes::api::serve::serve_blocking;
 
 /// A running server: its base URL and an HTTP client.
 #[derive(Clone)]
@@ -19,13 +19,13 @@ impl Server {
     }
 
     pub async fn with(state: AppState) -> Self {
-        let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
         let addr = listener.local_addr().unwrap();
-        // The service's own connection layer (timeouts, cap), as the binary serves.
-        let registry = Registry::new(&state.limits);
-        let (stop, stopped) = tokio::sync::watch::channel(false);
-        std::mem::forget(stop); // runs until the test ends
-        tokio::spawn(registry.run(listener, app(state), stopped));
+        // The binary's own accept path (an acceptor, two worker threads, the registry's
+        // timeouts and cap), on a thread of its own; it runs until the test process ends.
+        std::thread::spawn(move || {
+            serve_blocking(listener, state, 2, std::future::pending::<()>())
+        });
         Self {
             base: format!("http://{addr}"),
             client: reqwest::Client::new(),
