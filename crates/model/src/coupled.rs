@@ -18,8 +18,6 @@ use std::sync::Arc;
 
 use faer::{Mat, Side};
 
-use crate::basis::axial::AxialBasis;
-use crate::basis::pim::PointInterpolation;
 use crate::basis::{Discretization, ShapeValues};
 use crate::error::ModelError;
 use crate::mac::ModeVector;
@@ -143,24 +141,7 @@ pub struct CoupledSystem {
     thick: bool,
 }
 
-/// The axial partner of a transverse discretisation (`crates/model/src/basis/axial.rs`).
-pub fn axial_basis(discretization: &Discretization) -> Result<AxialBasis, ModelError> {
-    Ok(match *discretization {
-        Discretization::Amm { modes } => AxialBasis::RodModes { modes },
-        Discretization::Fem { elements } => AxialBasis::Quadratic { elements },
-        Discretization::Pim {
-            nodes,
-            support_nodes,
-            gauss_points,
-        } => {
-            let pim = PointInterpolation::new(nodes, support_nodes, gauss_points)?;
-            AxialBasis::PointInterpolation {
-                nodes: pim.nodes().to_vec(),
-                transverse: Box::new(pim),
-            }
-        }
-    })
-}
+use crate::basis::axial::partner as axial_basis;
 
 impl CoupledSystem {
     /// Assembles `M_1, M_2, M_3, K_1, K_2, K_3, C` of the uniform beam.

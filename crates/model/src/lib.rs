@@ -43,7 +43,8 @@
 //! 5. [`assemble`] (the matrices from any basis).
 //! 6. [`solve`] (dense, banded and factored paths; the batched small-problem eigen-solver).
 //! 7. [`cache`] (prepared solvers kept between studies), [`mod@reference`] (a converged
-//!    reference), [`coupled`] (the coupled axial–bending and gyroscopic models).
+//!    reference), [`coupled`] (the coupled axial–bending and gyroscopic models), [`torsion`] (bending,
+//!    torsion and stretching with section offsets: BModes' model, §14).
 //! 8. [`study`] (many methods at many speeds; Campbell crossings and mode tracking).
 //! 9. [`transient`] (the spin-up transient).
 
@@ -79,6 +80,7 @@ pub mod solve;
 pub mod cache;
 pub mod coupled;
 pub mod reference;
+pub mod torsion;
 
 // Studies.
 pub mod study;

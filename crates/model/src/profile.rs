@@ -270,7 +270,7 @@ pub fn linear(xs: &[f64], ys: &[f64], x: f64) -> f64 {
 }
 
 /// `(∫_a^b m, ∫_a^b m ξ)` of the linear `m` from `m_a` at `a` to `m_b` at `b`, in closed form.
-fn linear_piece(a: f64, b: f64, m_a: f64, m_b: f64) -> (f64, f64) {
+pub(crate) fn linear_piece(a: f64, b: f64, m_a: f64, m_b: f64) -> (f64, f64) {
     let h = b - a;
     (
         0.5 * h * (m_a + m_b),

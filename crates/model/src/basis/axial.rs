@@ -12,8 +12,30 @@
 //! - PIM: value-only point interpolation through the same `n_s` nearest nodes, polynomial
 //!   degree `n_s − 1` (the Lagrange form of the moment-matrix solution).
 
-use crate::basis::ShapeValues;
 use crate::basis::pim::PointInterpolation;
+use crate::basis::{Discretization, ShapeValues};
+use crate::error::ModelError;
+
+/// The axial partner of a transverse discretisation (module docs): rod modes for AMM,
+/// quadratic elements on FEM's mesh, value-only interpolation on PIM's nodes. The twist of
+/// `docs/model.md` §14 takes the same bases (its equation is the axial one's, second order).
+pub fn partner(discretization: &Discretization) -> Result<AxialBasis, ModelError> {
+    Ok(match *discretization {
+        Discretization::Amm { modes } => AxialBasis::RodModes { modes },
+        Discretization::Fem { elements } => AxialBasis::Quadratic { elements },
+        Discretization::Pim {
+            nodes,
+            support_nodes,
+            gauss_points,
+        } => {
+            let pim = PointInterpolation::new(nodes, support_nodes, gauss_points)?;
+            AxialBasis::PointInterpolation {
+                nodes: pim.nodes().to_vec(),
+                transverse: Box::new(pim),
+            }
+        }
+    })
+}
 
 /// An axial basis: values and slopes (in `β`) of its shape functions at any point.
 #[derive(Debug, Clone)]

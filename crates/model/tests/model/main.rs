@@ -12,5 +12,6 @@ mod pinned;
 mod properties;
 mod published_values;
 mod thick;
+mod torsion;
 mod transient;
 mod twisted;

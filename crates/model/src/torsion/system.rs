@@ -1,0 +1,422 @@
+//! The matrices of `docs/model.md` §14 on any of the three methods, and their modes.
+//!
+//! The bending basis carries `v` and `w` (DOFs interleaved, as §11), its axial partner
+//! ([`crate::basis::axial::partner`]) carries `u` and, a second time, `φ`: the twist's
+//! equation is second order like the stretching's. `M q̈ + (K_0 + γ² K_Ω) q = 0`, all three
+//! assembled once; each speed is one combination and a dense symmetric-definite solve,
+//! through the stiffness's factor when it is positive definite (the axial stiffness spreads
+//! the spectrum over ten orders of magnitude, and the inverted problem keeps the lowest modes
+//! accurate to round-off relative to themselves, as [`crate::coupled`] does).
+
+use faer::{Mat, Side};
+
+use crate::basis::axial::{AxialBasis, partner};
+use crate::basis::profiled::cell_edges;
+use crate::basis::{Discretization, ShapeValues};
+use crate::error::ModelError;
+use crate::mac::ModeVector;
+use crate::quadrature::composite;
+use crate::solve::{congruence, scaled, symmetric_eigen, unit_scale};
+use crate::torsion::Blade;
+
+/// Gauss points per cell over the bending basis's own: the twist enters through `sin θ` and
+/// `cos θ`, and the offsets multiply the linear columns, so the integrands are not the
+/// polynomials the basis's own rule is exact for.
+const EXTRA_POINTS: usize = 2;
+
+/// A row of a tip rigid-body term: `(global DOF, coefficient)` pairs.
+type Row = Vec<(usize, f64)>;
+
+/// Eigenvalues and their coefficient vectors.
+type Pairs = (Vec<f64>, Vec<Vec<f64>>);
+
+/// The four fields of §14, in the order a mode's shares are given.
+pub const FIELDS: [&str; 4] = ["lag", "flap", "twist", "axial"];
+
+/// Work of one speed's solve for `n` DOFs ([`crate::work`] units): the factor, the
+/// congruence and a dense symmetric eigen-solve.
+pub fn modes_cost(n: usize) -> f64 {
+    (n as f64).powi(3)
+}
+
+/// Work of assembling on a discretisation: every integration point adds the outer product of
+/// the shape functions it touches.
+pub fn assembly_cost(discretization: &Discretization, stations: usize) -> f64 {
+    let points = (discretization.integration_point_count()
+        + stations * discretization.points_per_cell())
+        * (discretization.points_per_cell() + EXTRA_POINTS)
+        / discretization.points_per_cell();
+    let touched = 2 * discretization.band_width() + 2 * partner_width(discretization);
+    (points * touched * touched) as f64 + 4.0 * (dofs(discretization) as f64).powi(2)
+}
+
+/// The number of axial (and twist) shape functions one point touches.
+fn partner_width(discretization: &Discretization) -> usize {
+    match *discretization {
+        Discretization::Amm { modes } => modes,
+        Discretization::Fem { .. } => 3,
+        Discretization::Pim { support_nodes, .. } => support_nodes,
+    }
+}
+
+/// The DOFs of the §14 system on a clamped root: `2 n_b + 2 n_a`.
+pub fn dofs(discretization: &Discretization) -> usize {
+    let axial = match *discretization {
+        Discretization::Amm { modes } => modes,
+        Discretization::Fem { elements } => 2 * elements,
+        Discretization::Pim { nodes, .. } => nodes.saturating_sub(1),
+    };
+    2 * discretization.dofs() + 2 * axial
+}
+
+/// One mode of §14.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TorsionMode {
+    /// `λ = (ω T)²`; negative is a divergence.
+    pub eigenvalue: f64,
+    /// Shares of the kinetic energy of `v`, `w`, `φ` and `u` ([`FIELDS`]), summing to 1.
+    pub shares: [f64; 4],
+    /// The generalised coordinates `q` (for shapes).
+    pub coefficients: Vec<f64>,
+    /// The mode in the mass's coordinates, for tracking by the MAC.
+    pub vector: ModeVector,
+}
+
+impl TorsionMode {
+    /// The field with the largest share: its index into [`FIELDS`].
+    pub fn family(&self) -> usize {
+        (0..4)
+            .max_by(|&a, &b| self.shares[a].total_cmp(&self.shares[b]))
+            .unwrap_or(0)
+    }
+}
+
+/// The assembled §14 system of one blade on one discretisation.
+pub struct TorsionSystem {
+    bending: Box<dyn crate::basis::Basis>,
+    axial: AxialBasis,
+    /// `n_b`: DOFs of one bending field.
+    bending_dofs: usize,
+    /// `n_a`: DOFs of `u` (and of `φ`).
+    axial_dofs: usize,
+    mass: Mat<f64>,
+    elastic: Mat<f64>,
+    centrifugal: Mat<f64>,
+}
+
+impl TorsionSystem {
+    /// Assembles `M`, `K_0` and `K_Ω` of `docs/model.md` §14 (the energies there, term by
+    /// term; the tip body and the springs at their points).
+    pub fn assemble(discretization: &Discretization, blade: &Blade) -> Result<Self, ModelError> {
+        crate::work::charge(assembly_cost(discretization, blade.stations().len()))?;
+        let bending = discretization.build_with(blade.root)?;
+        let axial = partner(discretization)?;
+        let (nb, na) = (bending.dofs(), axial.dofs());
+        let n = 2 * nb + 2 * na;
+        let (v, w) = (|d: usize| 2 * d, |d: usize| 2 * d + 1);
+        let u = |d: usize| 2 * nb + d;
+        let phi = |d: usize| 2 * nb + na + d;
+        let mut mass = Mat::<f64>::zeros(n, n);
+        let mut elastic = Mat::<f64>::zeros(n, n);
+        let mut centrifugal = Mat::<f64>::zeros(n, n);
+        let per_cell = discretization.points_per_cell();
+        let points = composite(
+            &cell_edges(bending.as_ref(), per_cell, blade.stations()),
+            per_cell + EXTRA_POINTS,
+        );
+        let (mut b, mut a) = (ShapeValues::default(), ShapeValues::default());
+        // Adds `f · x_i y_j` and its transpose (once on the diagonal block's own pairs).
+        fn add(
+            m: &mut Mat<f64>,
+            f: f64,
+            (ri, xi): (&[usize], &[f64]),
+            (rj, yj): (&[usize], &[f64]),
+        ) {
+            for (&i, &x) in ri.iter().zip(xi) {
+                for (&j, &y) in rj.iter().zip(yj) {
+                    m[(i, j)] += f * x * y;
+                }
+            }
+        }
+        fn both(m: &mut Mat<f64>, f: f64, x: (&[usize], &[f64]), y: (&[usize], &[f64])) {
+            add(m, f, x, y);
+            add(m, f, y, x);
+        }
+        let mut rows = [(); 4].map(|_| Vec::<usize>::new());
+        for p in &points {
+            let beta = p.beta;
+            bending.evaluate(beta, &mut b);
+            axial.evaluate(beta, &mut a);
+            let s = blade.at(beta);
+            let (sin, cos) = s.angle.sin_cos();
+            let (dvv, dvw, dww) = (
+                s.flap * sin * sin + s.edge * cos * cos,
+                (s.edge - s.flap) * sin * cos,
+                s.flap * cos * cos + s.edge * sin * sin,
+            );
+            let r = blade.hub + beta;
+            let tension = blade.tension(beta);
+            let wt = p.weight;
+            rows[0] = b.dofs.iter().map(|&d| v(d)).collect();
+            rows[1] = b.dofs.iter().map(|&d| w(d)).collect();
+            rows[2] = a.dofs.iter().map(|&d| u(d)).collect();
+            rows[3] = a.dofs.iter().map(|&d| phi(d)).collect();
+            let (rv, rw, ru, rp) = (&rows[0][..], &rows[1][..], &rows[2][..], &rows[3][..]);
+            let (bv, bs, bc) = (&b.value[..], &b.slope[..], &b.curvature[..]);
+            let (av, as_) = (&a.value[..], &a.slope[..]);
+            // Bending, D of §11.
+            add(&mut elastic, wt * dvv, (rv, bc), (rv, bc));
+            both(&mut elastic, wt * dvw, (rv, bc), (rw, bc));
+            add(&mut elastic, wt * dww, (rw, bc), (rw, bc));
+            // Stretching and its coupling through the tension centre: ½a(u'² − 2ε_t κ_c u').
+            add(&mut elastic, wt * s.axial, (ru, as_), (ru, as_));
+            let at = -wt * s.axial * s.tension;
+            both(&mut elastic, at * cos, (ru, as_), (rv, bc));
+            both(&mut elastic, at * sin, (ru, as_), (rw, bc));
+            // Twist: ½ g φ'².
+            add(&mut elastic, wt * s.torsion, (rp, as_), (rp, as_));
+            // Rotation: tension, the lag softening, the propeller moment, the c.g. couplings.
+            add(&mut centrifugal, wt * tension, (rv, bs), (rv, bs));
+            add(&mut centrifugal, wt * tension, (rw, bs), (rw, bs));
+            add(&mut centrifugal, -wt * s.mass, (rv, bv), (rv, bv));
+            let propeller = (s.edge_inertia - s.flap_inertia) * (cos * cos - sin * sin);
+            add(&mut centrifugal, wt * propeller, (rp, av), (rp, av));
+            let mg = wt * s.mass * s.cg;
+            both(&mut centrifugal, mg * sin, (rv, bv), (rp, av));
+            both(&mut centrifugal, -mg * r * sin, (rv, bs), (rp, av));
+            both(&mut centrifugal, mg * r * cos, (rw, bs), (rp, av));
+            // Kinetic energy.
+            add(&mut mass, wt * s.mass, (rv, bv), (rv, bv));
+            add(&mut mass, wt * s.mass, (rw, bv), (rw, bv));
+            add(&mut mass, wt * s.mass, (ru, av), (ru, av));
+            add(
+                &mut mass,
+                wt * (s.flap_inertia + s.edge_inertia),
+                (rp, av),
+                (rp, av),
+            );
+            both(&mut mass, -mg * sin, (rv, bv), (rp, av));
+            both(&mut mass, mg * cos, (rw, bv), (rp, av));
+        }
+        // The tip body: its centre of mass moves by (u − d_y v', v + a v', w + a w' + d_y φ),
+        // it turns by (φ, −w', v').
+        bending.evaluate(1.0, &mut b);
+        axial.evaluate(1.0, &mut a);
+        let (dy, ax) = blade.tip_offsets;
+        let mu = blade.tip_mass;
+        // A row `(global DOF, coefficient)` of one field's shape values.
+        let field = |map: &dyn Fn(usize) -> usize, dofs: &[usize], vals: &[f64], f: f64| -> Row {
+            dofs.iter()
+                .zip(vals)
+                .map(|(&d, &x)| (map(d), f * x))
+                .collect()
+        };
+        let moved: Vec<f64> = b
+            .value
+            .iter()
+            .zip(&b.slope)
+            .map(|(x, y)| x + ax * y)
+            .collect();
+        let tx = [
+            field(&u, &a.dofs, &a.value, 1.0),
+            field(&v, &b.dofs, &b.slope, -dy),
+        ]
+        .concat();
+        let ty = field(&v, &b.dofs, &moved, 1.0);
+        let tz = [
+            field(&w, &b.dofs, &moved, 1.0),
+            field(&phi, &a.dofs, &a.value, dy),
+        ]
+        .concat();
+        let ox = field(&phi, &a.dofs, &a.value, 1.0);
+        let oy = field(&w, &b.dofs, &b.slope, -1.0);
+        let oz = field(&v, &b.dofs, &b.slope, 1.0);
+        let outer = |m: &mut Mat<f64>, f: f64, x: &[(usize, f64)], y: &[(usize, f64)]| {
+            for &(i, xi) in x {
+                for &(j, yj) in y {
+                    m[(i, j)] += f * xi * yj;
+                }
+            }
+        };
+        for t in [&tx, &ty, &tz] {
+            outer(&mut mass, mu, t, t);
+        }
+        let [jxx, jyy, jzz, jxy, jyz, jzx] = blade.tip_inertia;
+        let omega = [&ox, &oy, &oz];
+        let tensor = [[jxx, jxy, jzx], [jxy, jyy, jyz], [jzx, jyz, jzz]];
+        for (i, oi) in omega.iter().enumerate() {
+            for (j, oj) in omega.iter().enumerate() {
+                outer(&mut mass, tensor[i][j], oi, oj);
+            }
+        }
+        // Its in-plane softening (its pull is in the tension).
+        outer(&mut centrifugal, -mu, &ty, &ty);
+        for &(station, k) in &blade.springs {
+            bending.evaluate(station, &mut b);
+            for map in [v, w] {
+                for (&i, &x) in b.dofs.iter().zip(&b.value) {
+                    for (&j, &y) in b.dofs.iter().zip(&b.value) {
+                        elastic[(map(i), map(j))] += k * x * y;
+                    }
+                }
+            }
+        }
+        Ok(Self {
+            bending,
+            axial,
+            bending_dofs: nb,
+            axial_dofs: na,
+            mass,
+            elastic,
+            centrifugal,
+        })
+    }
+
+    /// The number of generalised coordinates.
+    pub fn dofs(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// `M`.
+    pub fn mass(&self) -> &Mat<f64> {
+        &self.mass
+    }
+
+    /// `K(γ) = K_0 + γ² K_Ω`.
+    pub fn stiffness(&self, gamma: f64) -> Mat<f64> {
+        let g2 = gamma * gamma;
+        Mat::from_fn(self.dofs(), self.dofs(), |i, j| {
+            self.elastic[(i, j)] + g2 * self.centrifugal[(i, j)]
+        })
+    }
+
+    /// The lowest `k` modes at the speed ratio `γ = Ω T`, ascending.
+    pub fn modes(&self, gamma: f64, k: usize) -> Result<Vec<TorsionMode>, ModelError> {
+        let n = self.dofs();
+        if k == 0 || k > n {
+            return Err(ModelError::invalid(
+                "num_frequencies",
+                format!("must be between 1 and the DOF count {n}, got {k}"),
+            ));
+        }
+        if !gamma.is_finite() {
+            return Err(ModelError::invalid("angular_speed", "must be finite"));
+        }
+        crate::work::charge(modes_cost(n))?;
+        let stiffness = self.stiffness(gamma);
+        let lower = self
+            .mass
+            .llt(Side::Lower)
+            .map_err(|e| ModelError::MassNotPositiveDefinite(format!("{e:?}")))?
+            .L()
+            .to_owned();
+        let (values, coefficients) = match inverted(&self.mass, &stiffness, k) {
+            Some(found) => found?,
+            None => {
+                let a = congruence(&lower, &stiffness);
+                let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+                let (values, y) = symmetric_eigen(a.as_ref())?;
+                let q = (0..k)
+                    .map(|m| {
+                        let mut q = y.col(m).to_owned();
+                        lower
+                            .transpose()
+                            .solve_upper_triangular_in_place(q.as_mut());
+                        q.iter().copied().collect()
+                    })
+                    .collect();
+                (values[..k].to_vec(), q)
+            }
+        };
+        Ok(values
+            .into_iter()
+            .zip(coefficients)
+            .map(|(eigenvalue, q)| self.mode(eigenvalue, q, &lower))
+            .collect())
+    }
+
+    fn mode(&self, eigenvalue: f64, q: Vec<f64>, lower: &Mat<f64>) -> TorsionMode {
+        let (nb, na) = (self.bending_dofs, self.axial_dofs);
+        let block = |dofs: Vec<usize>| -> f64 {
+            dofs.iter()
+                .map(|&i| {
+                    dofs.iter()
+                        .map(|&j| q[i] * self.mass[(i, j)] * q[j])
+                        .sum::<f64>()
+                })
+                .sum()
+        };
+        let energies = [
+            block((0..nb).map(|d| 2 * d).collect()),
+            block((0..nb).map(|d| 2 * d + 1).collect()),
+            block((0..na).map(|d| 2 * nb + na + d).collect()),
+            block((0..na).map(|d| 2 * nb + d).collect()),
+        ];
+        let total: f64 = energies.iter().sum();
+        let shares = energies.map(|e| {
+            if total > 0.0 {
+                (e / total).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        });
+        let n = q.len();
+        let y: Vec<f64> = (0..n)
+            .map(|i| (i..n).map(|j| lower[(j, i)] * q[j]).sum())
+            .collect();
+        TorsionMode {
+            eigenvalue,
+            shares,
+            coefficients: q,
+            vector: ModeVector::real(0, y),
+        }
+    }
+
+    /// `(v, w, φ, u)` of coefficients `q` at `β`.
+    pub fn shape_at(&self, q: &[f64], beta: f64) -> [f64; 4] {
+        let (mut b, mut a) = (ShapeValues::default(), ShapeValues::default());
+        self.bending.evaluate(beta, &mut b);
+        self.axial.evaluate(beta, &mut a);
+        let nb = self.bending_dofs;
+        let field = |s: &ShapeValues, map: &dyn Fn(usize) -> usize| -> f64 {
+            s.dofs
+                .iter()
+                .zip(&s.value)
+                .map(|(&d, &x)| x * q[map(d)])
+                .sum()
+        };
+        [
+            field(&b, &|d| 2 * d),
+            field(&b, &|d| 2 * d + 1),
+            field(&a, &|d| 2 * nb + self.axial_dofs + d),
+            field(&a, &|d| 2 * nb + d),
+        ]
+    }
+}
+
+/// The lowest `k` eigenpairs of `K q = λ M q` through `K = R Rᵀ` (the largest `1/λ` of
+/// `R⁻¹ M R⁻ᵀ`), or `None` when `K` is not positive definite (the caller solves directly).
+fn inverted(mass: &Mat<f64>, stiffness: &Mat<f64>, k: usize) -> Option<Result<Pairs, ModelError>> {
+    let n = mass.nrows();
+    let (unit, _) = scaled(stiffness.as_ref());
+    let r = unit.llt(Side::Lower).ok()?.L().to_owned();
+    let c = congruence(&r, mass);
+    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+    let (mu, v) = match symmetric_eigen(c.as_ref()) {
+        Ok(eigen) => eigen,
+        Err(err) => return Some(Err(err)),
+    };
+    if mu[n - k] <= 0.0 {
+        return None;
+    }
+    let scale = unit_scale(stiffness.as_ref());
+    let (values, vectors) = (0..k)
+        .map(|m| {
+            let column = n - 1 - m;
+            let mut q = v.col(column).to_owned();
+            r.transpose().solve_upper_triangular_in_place(q.as_mut());
+            (scale / mu[column], q.iter().copied().collect::<Vec<f64>>())
+        })
+        .unzip();
+    Some(Ok((values, vectors)))
+}

@@ -1,0 +1,369 @@
+//! Bending, torsion and stretching with section offsets (`docs/model.md` §14, issue 27) against
+//! an independent strong-form check, and the identities that tie §14 to §11.
+//!
+//! The check shoots §14's strong form on `[u, N, v, v', M_v, V_v, w, w', M_w, V_w, φ, Q_φ]`
+//! (the axial force `N`, the moments `M`, the shears `V`, the torque `Q_φ = g φ'`; the tension
+//! as a thirteenth state) by RK4 from the clamped root, six shots for the six unknown root
+//! values, orthonormalised every sixteenth of the span and at every station, and finds where
+//! the 6×6 determinant of the free tip's conditions changes sign. At each point it solves the
+//! 3×3 constitutive system for `(u', v'', w'')` from `(N, M_v, M_w)`. Two step sizes and
+//! Richardson's extrapolation. Its own columns and interpolation, no basis, no assembly.
+
+use spinmodes_model::Discretization;
+use spinmodes_model::problem::Root;
+use spinmodes_model::torsion::system::TorsionSystem;
+use spinmodes_model::torsion::{Blade, PhysicalSection, PhysicalTipBody};
+
+/// The test's table: per station `[β, θ°, m, e_f, e_e, g, a, k_f², k_e², ε_g, ε_t]`.
+type Table = Vec<[f64; 11]>;
+
+fn column(table: &Table, k: usize, x: f64) -> f64 {
+    let i = (1..table.len())
+        .find(|&i| x <= table[i][0])
+        .unwrap_or(table.len() - 1);
+    let (a, b) = (table[i - 1], table[i]);
+    a[k] + (b[k] - a[k]) * (x - a[0]) / (b[0] - a[0])
+}
+
+#[derive(Clone, Copy)]
+struct Groups {
+    hub: f64,
+    tip: f64,
+    gamma: f64,
+}
+
+fn det(mut a: Vec<Vec<f64>>) -> f64 {
+    let n = a.len();
+    let mut d = 1.0;
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        if a[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            a.swap(p, c);
+            d = -d;
+        }
+        d *= a[c][c];
+        for r in c + 1..n {
+            let f = a[r][c] / a[c][c];
+            for k in c..n {
+                a[r][k] -= f * a[c][k];
+            }
+        }
+    }
+    d
+}
+
+/// The 6×6 tip determinant at `λ` with `steps` RK4 steps per unit length.
+fn tip_determinant(table: &Table, g: Groups, lambda: f64, steps: usize) -> f64 {
+    let g2 = g.gamma * g.gamma;
+    // c(0) = ∫₀¹ m (δ + ξ) dξ + μ (δ + 1), Simpson per piece (exact for the linear m).
+    let mut c0 = g.tip * (g.hub + 1.0);
+    for w in table.windows(2) {
+        let (a, b) = (w[0][0], w[1][0]);
+        let f = |x: f64| column(table, 2, x) * (g.hub + x);
+        c0 += (b - a) / 6.0 * (f(a) + 4.0 * f(0.5 * (a + b)) + f(b));
+    }
+    let rhs = |x: f64, y: &[f64; 13]| -> [f64; 13] {
+        let c = |k| column(table, k, x);
+        let (theta, m, ef, ee, gj, ea) = (c(1).to_radians(), c(2), c(3), c(4), c(5), c(6));
+        let (jf, je, eg, et) = (m * c(7), m * c(8), c(9), c(10));
+        let (s, co) = theta.sin_cos();
+        let (dvv, dvw, dww) = (
+            ef * s * s + ee * co * co,
+            (ee - ef) * s * co,
+            ef * co * co + ee * s * s,
+        );
+        // [N, M_v, M_w] = A [u', v'', w''].
+        let a = [
+            [ea, -ea * et * co, -ea * et * s],
+            [-ea * et * co, dvv, dvw],
+            [-ea * et * s, dvw, dww],
+        ];
+        let b = [y[1], y[4], y[8]];
+        let d3 = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let da = d3(a);
+        let cramer = |k: usize| {
+            let mut m = a;
+            for (r, row) in m.iter_mut().enumerate() {
+                row[k] = b[r];
+            }
+            d3(m) / da
+        };
+        let (du, v2, w2) = (cramer(0), cramer(1), cramer(2));
+        let r = g.hub + x;
+        let t = y[12];
+        let (u, v, dv, w, dw, phi, torque) = (y[0], y[2], y[3], y[6], y[7], y[10], y[11]);
+        let p = (je - jf) * (co * co - s * s);
+        [
+            du,
+            -lambda * m * u,
+            dv,
+            v2,
+            y[5] + g2 * (t * dv - m * r * eg * s * phi),
+            (lambda + g2) * m * (v - eg * s * phi),
+            dw,
+            w2,
+            y[9] + g2 * (t * dw + m * r * eg * co * phi),
+            lambda * m * (w + eg * co * phi),
+            torque / gj,
+            g2 * (p * phi + m * eg * s * v + m * r * eg * (co * dw - s * dv))
+                - lambda * ((jf + je) * phi - m * eg * s * v + m * eg * co * w),
+            -m * r,
+        ]
+    };
+    // Six shots: unit N, M_v, V_v, M_w, V_w, Q_φ at the root.
+    let unknown = [1, 4, 5, 8, 9, 11];
+    let mut shots: Vec<[f64; 13]> = unknown
+        .iter()
+        .map(|&k| {
+            let mut y = [0.0; 13];
+            y[k] = 1.0;
+            y[12] = c0;
+            y
+        })
+        .collect();
+    let mut edges: Vec<f64> = (0..=16).map(|i| i as f64 / 16.0).collect();
+    edges.extend(table.iter().map(|r| r[0]));
+    edges.sort_by(f64::total_cmp);
+    edges.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+    for w in edges.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let n = ((b - a) * steps as f64).ceil() as usize;
+        let h = (b - a) / n as f64;
+        for y in shots.iter_mut() {
+            for i in 0..n {
+                let x = a + i as f64 * h;
+                let add = |y: &[f64; 13], k: &[f64; 13], f: f64| -> [f64; 13] {
+                    std::array::from_fn(|j| y[j] + f * k[j])
+                };
+                let k1 = rhs(x, y);
+                let k2 = rhs(x + 0.5 * h, &add(y, &k1, 0.5 * h));
+                let k3 = rhs(x + 0.5 * h, &add(y, &k2, 0.5 * h));
+                let k4 = rhs(x + h, &add(y, &k3, h));
+                *y = std::array::from_fn(|j| {
+                    y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+                });
+            }
+        }
+        for k in 0..6 {
+            for j in 0..k {
+                let d: f64 = (0..12).map(|i| shots[k][i] * shots[j][i]).sum();
+                for i in 0..12 {
+                    shots[k][i] -= d * shots[j][i];
+                }
+            }
+            let norm = (0..12).map(|i| shots[k][i].powi(2)).sum::<f64>().sqrt();
+            for i in 0..12 {
+                shots[k][i] /= norm;
+            }
+        }
+    }
+    // The free tip with a point mass μ: N = λμu, M = 0, V_v = −(λ + γ²)μ v, V_w = −λμ w, Q = 0.
+    let rows = shots
+        .iter()
+        .map(|y| {
+            vec![
+                y[1] - lambda * g.tip * y[0],
+                y[4],
+                y[5] + (lambda + g2) * g.tip * y[2],
+                y[8],
+                y[9] + lambda * g.tip * y[6],
+                y[11],
+            ]
+        })
+        .collect();
+    det(rows)
+}
+
+/// The strong form's lowest `k` frequencies `ω = sqrt(λ)`, Richardson-extrapolated.
+fn strong_form(table: &Table, g: Groups, k: usize) -> Vec<f64> {
+    let roots = |steps: usize| {
+        // λ + γ² > 0: scan ω_s = sqrt(λ + γ²).
+        let det = |ws: f64| tip_determinant(table, g, ws * ws - g.gamma * g.gamma, steps);
+        crate::common::scan_roots(det, 0.2, |x| x * 1.002 + 0.0005, 60, k)
+            .into_iter()
+            .map(|ws| (ws * ws - g.gamma * g.gamma).sqrt())
+            .collect::<Vec<f64>>()
+    };
+    let (coarse, fine) = (roots(300), roots(600));
+    coarse
+        .iter()
+        .zip(&fine)
+        .map(|(c, f)| f + (f - c) / 15.0)
+        .collect()
+}
+
+/// The library's blade of the same table (SI with `L = 1`, `m_0 = EI_0 = 1`).
+fn library(table: &Table, g: Groups) -> Blade {
+    let sections: Vec<PhysicalSection> = table
+        .iter()
+        .map(|r| PhysicalSection {
+            station: r[0],
+            twist: r[1],
+            mass_per_length: r[2],
+            flap_stiffness: r[3],
+            edge_stiffness: r[4],
+            torsion_stiffness: r[5],
+            axial_stiffness: r[6],
+            flap_inertia: r[7] * r[2],
+            edge_inertia: r[8] * r[2],
+            cg_offset: r[9],
+            tension_offset: r[10],
+        })
+        .collect();
+    let tip = PhysicalTipBody {
+        mass: g.tip,
+        ..Default::default()
+    };
+    Blade::from_physical(1.0, g.hub, 0.0, &sections, tip, &[], Root::Clamped)
+        .unwrap()
+        .0
+}
+
+/// A uniform blade with offsets and a linear twist, and a three-station blade whose every
+/// column varies.
+fn cases() -> Vec<(&'static str, Table, Groups)> {
+    let uniform = vec![
+        [0.0, 10.0, 1.0, 1.0, 8.0, 0.4, 2e3, 2e-4, 2e-3, 0.03, 0.015],
+        [1.0, 30.0, 1.0, 1.0, 8.0, 0.4, 2e3, 2e-4, 2e-3, 0.03, 0.015],
+    ];
+    let table = vec![
+        [0.0, 15.0, 1.0, 1.0, 12.0, 0.6, 3e3, 3e-4, 3e-3, 0.0, 0.0],
+        [0.4, 8.0, 0.7, 0.5, 7.0, 0.3, 2e3, 2e-4, 2.5e-3, 0.04, -0.01],
+        [
+            1.0, -2.0, 0.4, 0.15, 2.5, 0.08, 8e2, 1e-4, 1.5e-3, 0.02, 0.01,
+        ],
+    ];
+    let g = |hub, tip, gamma| Groups { hub, tip, gamma };
+    vec![
+        ("uniform, at rest", uniform.clone(), g(0.0, 0.0, 0.0)),
+        ("uniform, hub 0.1, γ 4", uniform, g(0.1, 0.0, 4.0)),
+        (
+            "table, tip mass 0.05, γ 0",
+            table.clone(),
+            g(0.05, 0.05, 0.0),
+        ),
+        (
+            "table, hub 0.05, tip mass 0.05, γ 3",
+            table,
+            g(0.05, 0.05, 3.0),
+        ),
+    ]
+}
+
+#[test]
+fn fem_and_pim_agree_with_the_strong_form_of_section_14() {
+    let k = 6;
+    for (name, table, g) in cases() {
+        let exact = strong_form(&table, g, k);
+        let blade = library(&table, g);
+        for (method, bar) in [
+            (Discretization::Fem { elements: 200 }, 2e-7),
+            (
+                Discretization::Pim {
+                    nodes: 201,
+                    support_nodes: 4,
+                    gauss_points: 4,
+                },
+                2e-7,
+            ),
+            (Discretization::Fem { elements: 20 }, 1e-4),
+        ] {
+            let system = TorsionSystem::assemble(&method, &blade).unwrap();
+            let modes = system.modes(g.gamma, k).unwrap();
+            let worst = modes
+                .iter()
+                .zip(&exact)
+                .map(|(m, e)| (m.eigenvalue.sqrt() - e).abs() / e)
+                .fold(0.0, f64::max);
+            eprintln!("{name}, {method:?}: worst {worst:.1e}");
+            for (i, (m, e)) in modes.iter().zip(&exact).enumerate() {
+                let w = m.eigenvalue.sqrt();
+                let err = (w - e).abs() / e;
+                assert!(
+                    err < bar,
+                    "{name}, {} {method:?} mode {i}: {w} against the strong form's {e} ({err:e})",
+                    ["lag", "flap", "twist", "axial"][m.family()]
+                );
+            }
+        }
+        // Rayleigh–Ritz on the clamped–free modes and the rod modes: bounds from above.
+        let system = TorsionSystem::assemble(&Discretization::Amm { modes: 14 }, &blade).unwrap();
+        for (m, e) in system.modes(g.gamma, k).unwrap().iter().zip(&exact) {
+            let w = m.eigenvalue.sqrt();
+            assert!(
+                w > e * (1.0 - 1e-9) && w < e * 1.01,
+                "{name}, AMM 14: {w} against {e}"
+            );
+        }
+        eprintln!("{name}: {exact:?}");
+    }
+}
+
+/// A blade and its copy in other units with the same dimensionless groups (`docs/model.md`
+/// §14): lengths × 3, masses per length × 7, stiffnesses × 11 (so `EA` × 11/9, inertias per
+/// length × 63, offsets × 3, the tip body's mass × 21 and inertia × 189, a spring × 11/27)
+/// give the same `λ`, at rest and spinning.
+#[test]
+fn an_answer_does_not_depend_on_the_units() {
+    let (s, p, q) = (3.0, 7.0, 11.0);
+    let table = cases()[3].1.clone();
+    let make = |s: f64, p: f64, q: f64| {
+        let sections: Vec<PhysicalSection> = table
+            .iter()
+            .map(|r| PhysicalSection {
+                station: r[0],
+                twist: r[1],
+                mass_per_length: p * r[2],
+                flap_stiffness: q * r[3],
+                edge_stiffness: q * r[4],
+                torsion_stiffness: q * r[5],
+                axial_stiffness: q * r[6] / (s * s),
+                flap_inertia: p * s * s * r[7] * r[2],
+                edge_inertia: p * s * s * r[8] * r[2],
+                cg_offset: s * r[9],
+                tension_offset: s * r[10],
+            })
+            .collect();
+        let tip = PhysicalTipBody {
+            mass: p * s * 0.05,
+            lag_offset: s * 0.01,
+            axial_offset: s * 0.02,
+            inertia: [1e-4, 2e-4, 3e-4, 1e-5, 0.0, -2e-5].map(|j| p * s.powi(3) * j),
+        };
+        let springs = [spinmodes_model::torsion::PhysicalSpring {
+            station: 0.5,
+            stiffness: q / s.powi(3) * 20.0,
+        }];
+        let (blade, scales) =
+            Blade::from_physical(s, s * 0.05, 5.0, &sections, tip, &springs, Root::Clamped)
+                .unwrap();
+        (
+            TorsionSystem::assemble(&Discretization::Fem { elements: 20 }, &blade).unwrap(),
+            scales,
+        )
+    };
+    let (one, unit) = make(1.0, 1.0, 1.0);
+    let (other, scaled) = make(s, p, q);
+    assert!((scaled.time / unit.time - (p / q).sqrt() * s * s).abs() < 1e-12);
+    for gamma in [0.0, 3.0] {
+        let (a, b) = (one.modes(gamma, 8).unwrap(), other.modes(gamma, 8).unwrap());
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                (x.eigenvalue - y.eigenvalue).abs() < 1e-11 * x.eigenvalue,
+                "γ {gamma}: {} against {}",
+                x.eigenvalue,
+                y.eigenvalue
+            );
+            assert_eq!(x.family(), y.family());
+        }
+    }
+}
