@@ -83,3 +83,43 @@ pub fn scan_roots(
     }
     roots
 }
+
+/// Integrates every shot of `y' = rhs(x, y)` over `[a, b]` by `n` classical RK4 steps, then
+/// orthonormalises the shots by Gram–Schmidt on their first `m` components (a triangular map
+/// with a positive diagonal: the sign of a determinant of the shots is kept); the shooting
+/// checks' integrator (`twisted.rs`, `torsion.rs`).
+pub fn rk4_shots<const N: usize>(
+    rhs: impl Fn(f64, &[f64; N]) -> [f64; N],
+    shots: &mut [[f64; N]],
+    (a, b, n): (f64, f64, usize),
+    m: usize,
+) {
+    let h = (b - a) / n as f64;
+    let add = |y: &[f64; N], k: &[f64; N], f: f64| -> [f64; N] {
+        std::array::from_fn(|j| y[j] + f * k[j])
+    };
+    for y in shots.iter_mut() {
+        for i in 0..n {
+            let x = a + i as f64 * h;
+            let k1 = rhs(x, y);
+            let k2 = rhs(x + 0.5 * h, &add(y, &k1, 0.5 * h));
+            let k3 = rhs(x + 0.5 * h, &add(y, &k2, 0.5 * h));
+            let k4 = rhs(x + h, &add(y, &k3, h));
+            *y = std::array::from_fn(|j| {
+                y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            });
+        }
+    }
+    for k in 0..shots.len() {
+        for j in 0..k {
+            let d: f64 = (0..m).map(|i| shots[k][i] * shots[j][i]).sum();
+            for i in 0..m {
+                shots[k][i] -= d * shots[j][i];
+            }
+        }
+        let norm = (0..m).map(|i| shots[k][i].powi(2)).sum::<f64>().sqrt();
+        for i in 0..m {
+            shots[k][i] /= norm;
+        }
+    }
+}

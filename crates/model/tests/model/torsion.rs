@@ -137,34 +137,7 @@ fn tip_determinant(table: &Table, g: Groups, lambda: f64, steps: usize) -> f64 {
     for w in edges.windows(2) {
         let (a, b) = (w[0], w[1]);
         let n = ((b - a) * steps as f64).ceil() as usize;
-        let h = (b - a) / n as f64;
-        for y in shots.iter_mut() {
-            for i in 0..n {
-                let x = a + i as f64 * h;
-                let add = |y: &[f64; 13], k: &[f64; 13], f: f64| -> [f64; 13] {
-                    std::array::from_fn(|j| y[j] + f * k[j])
-                };
-                let k1 = rhs(x, y);
-                let k2 = rhs(x + 0.5 * h, &add(y, &k1, 0.5 * h));
-                let k3 = rhs(x + 0.5 * h, &add(y, &k2, 0.5 * h));
-                let k4 = rhs(x + h, &add(y, &k3, h));
-                *y = std::array::from_fn(|j| {
-                    y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-                });
-            }
-        }
-        for k in 0..6 {
-            for j in 0..k {
-                let d: f64 = (0..12).map(|i| shots[k][i] * shots[j][i]).sum();
-                for i in 0..12 {
-                    shots[k][i] -= d * shots[j][i];
-                }
-            }
-            let norm = (0..12).map(|i| shots[k][i].powi(2)).sum::<f64>().sqrt();
-            for i in 0..12 {
-                shots[k][i] /= norm;
-            }
-        }
+        crate::common::rk4_shots(rhs, &mut shots, (a, b, n), 12);
     }
     // The free tip with a point mass μ: N = λμu, M = 0, V_v = −(λ + γ²)μ v, V_w = −λμ w, Q = 0.
     let rows = shots

@@ -147,37 +147,8 @@ fn tip_determinant(blade: &Blade, g: Groups, gamma: f64, lambda: f64, steps: usi
     for w in edges.windows(2) {
         let (a, b) = (w[0], w[1]);
         let n = ((b - a) * steps as f64).ceil() as usize;
-        let h = (b - a) / n as f64;
-        for y in shots.iter_mut() {
-            for i in 0..n {
-                let x = a + i as f64 * h;
-                let add =
-                    |y: &[f64; 9], k: &[f64; 9], f: f64| std::array::from_fn(|j| y[j] + f * k[j]);
-                let k1 = rhs(x, y);
-                let k2 = rhs(x + 0.5 * h, &add(y, &k1, 0.5 * h));
-                let k3 = rhs(x + 0.5 * h, &add(y, &k2, 0.5 * h));
-                let k4 = rhs(x + h, &add(y, &k3, h));
-                *y = std::array::from_fn(|j| {
-                    y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-                });
-            }
-        }
         // Gram–Schmidt on the first eight components (the tension is not a shot's).
-        for k in 0..4 {
-            for j in 0..k {
-                let d: f64 = (0..8).map(|i| shots[k][i] * shots[j][i]).sum();
-                for i in 0..8 {
-                    shots[k][i] -= d * shots[j][i];
-                }
-            }
-            let norm = (0..8)
-                .map(|i| shots[k][i] * shots[k][i])
-                .sum::<f64>()
-                .sqrt();
-            for i in 0..8 {
-                shots[k][i] /= norm;
-            }
-        }
+        crate::common::rk4_shots(rhs, &mut shots, (a, b, n), 8);
     }
     let row = |y: &[f64; 9]| -> [f64; 4] {
         let t = g2 * cos2 * y[8];
