@@ -1657,8 +1657,15 @@ components:
                   type: number
                 tip_mass:
                   type: number
+                tip_body:
+                  $ref: '#/components/schemas/TipBody'
+                springs:
+                  type: array
+                  items:
+                    $ref: '#/components/schemas/Spring'
             sections:
               type: array
+              description: A BModes deck's rows carry the torsion columns too (docs/model.md §14), but for a coned blade, whose torsion columns are listed in not_modelled.
               items:
                 type: object
                 required: [station, mass_per_length, flap_stiffness, edge_stiffness, twist]
@@ -1672,6 +1679,18 @@ components:
                   edge_stiffness:
                     type: number
                   twist:
+                    type: number
+                  torsion_stiffness:
+                    type: number
+                  axial_stiffness:
+                    type: number
+                  flap_inertia:
+                    type: number
+                  edge_inertia:
+                    type: number
+                  cg_offset:
+                    type: number
+                  tension_centre_offset:
                     type: number
             rpm:
               type: array
@@ -1767,6 +1786,64 @@ components:
             The shear correction factor k of a Timoshenko beam (theory timoshenko,
             docs/model.md §12); absent, 5/6 (the rectangle's). 422 with theory euler_bernoulli,
             so no schema default, which a generated client would send.
+        tip_body:
+          $ref: '#/components/schemas/TipBody'
+        springs:
+          type: array
+          maxItems: 1000
+          description: Lateral springs on the span (a tower's tension wires; docs/model.md §14), at most max_sections of them. Only with the torsion columns in /sections (422 otherwise).
+          items:
+            $ref: '#/components/schemas/Spring'
+    TipBody:
+      type: object
+      additionalProperties: false
+      description: |
+        The tip mass (beam.tip_mass) as a rigid body (docs/model.md §14): its centre of mass's
+        offsets and its inertia tensor about it, in the rotor frame (x along the span, y the lag
+        or side-side direction, z the flap or fore-aft direction). Only with the torsion columns
+        in /sections (422 otherwise); every field absent is 0.
+      properties:
+        lag_offset:
+          type: number
+          description: m, along y
+        axial_offset:
+          type: number
+          description: m, beyond the tip along the span
+        inertia_xx:
+          type: number
+          minimum: 0
+          description: kg·m², about the span axis (twist)
+        inertia_yy:
+          type: number
+          minimum: 0
+          description: kg·m², about y (the flap or fore-aft rotation)
+        inertia_zz:
+          type: number
+          minimum: 0
+          description: kg·m², about z (the lag or side-side rotation)
+        inertia_xy:
+          type: number
+          description: kg·m²
+        inertia_yz:
+          type: number
+          description: kg·m²
+        inertia_zx:
+          type: number
+          description: kg·m²
+    Spring:
+      type: object
+      additionalProperties: false
+      required: [station, stiffness]
+      properties:
+        station:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 1
+          description: x/L
+        stiffness:
+          type: number
+          minimum: 0
+          description: N/m, in each lateral direction (BModes' wire set of n wires of stiffness k at θ to the tower axis imports as n k cos²θ)
     Taper:
       type: object
       additionalProperties: false
@@ -1825,6 +1902,34 @@ components:
             minimum: -360
             maximum: 360
             description: Structural twist at the station in degrees (docs/model.md §11), linear between stations, beam.pitch added; given in every row or in none (422 naming the first row without it). With bending both.
+          torsion_stiffness:
+            type: number
+            exclusiveMinimum: 0
+            description: |
+              GJ (N·m²). With axial_stiffness, flap_inertia and edge_inertia (every row, where
+              any row gives one of the six torsion columns) the table is solved with lag, flap,
+              twist and stretching and the section offsets (docs/model.md §14): bending both,
+              no coupling, Euler–Bernoulli, no precone, at most max_coupled_dofs bending DOFs a
+              method (422 naming the field otherwise); modes are labelled lag, flap, twist or
+              axial k and carry twist_shares.
+          axial_stiffness:
+            type: number
+            exclusiveMinimum: 0
+            description: EA (N), §14
+          flap_inertia:
+            type: number
+            minimum: 0
+            description: Mass moment of inertia per length about the chord line (kg·m; BModes' flp_iner), §14
+          edge_inertia:
+            type: number
+            minimum: 0
+            description: Mass moment of inertia per length about the axis normal to the chord (kg·m; BModes' edge_iner), §14; flap_inertia + edge_inertia must be positive
+          cg_offset:
+            type: number
+            description: Centre of mass's offset from the elastic axis along the chord (m), §14; absent 0
+          tension_centre_offset:
+            type: number
+            description: Tension centre's offset from the elastic axis along the chord (m), §14; absent 0 (a BModes deck's tc_offst − sc_offst)
     RelativeSectionTable:
       type: array
       minItems: 2
@@ -2293,6 +2398,18 @@ components:
             items:
               type: number
           description: With bending both and mode shapes, each mode's lag component v(β).
+        twist_shares:
+          type: array
+          items:
+            type: number
+          description: With the torsion columns (docs/model.md §14), each mode's twist share of kinetic energy; flap_shares and axial_fractions give two more, the lag share is the rest.
+        twist_components:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+          description: With the torsion columns and mode shapes, each mode's twist φ(β) in radians, scaled as the components (per unit tip value of the dominant field).
         deviations:
           type: array
           items:

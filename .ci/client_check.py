@@ -150,6 +150,27 @@ check("frequencies, a twisted table from constructors", frequencies.sync_detaile
     client=client, body=FrequencyRequest(beam=Beam(length=61.5, hub_radius=1.5, precone=-2.5),
                                          sections=twisted, rpm=[0.0, 12.1],
                                          bending=FrequencyRequestBending.BOTH)), FrequencyResponse)
+# Issue 27: a table with the torsion columns and a tip body, from the client's constructors
+# (docs/model.md §14): its modes are labelled lag, flap, twist or axial.
+from spinmodes_client.models import TipBody  # noqa: E402
+
+offset_rows = [
+    SectionTableItem(station=x, mass_per_length=100.0, flap_stiffness=1e7, edge_stiffness=5e7,
+                     twist=10.0 * (1.0 - x), torsion_stiffness=5e5, axial_stiffness=1e9,
+                     flap_inertia=0.5, edge_inertia=2.0, cg_offset=0.05,
+                     tension_centre_offset=0.02)
+    for x in (0.0, 0.5, 1.0)
+]
+torsion = frequencies.sync_detailed(client=client, body=FrequencyRequest(
+    beam=Beam(length=20.0, hub_radius=1.0, tip_mass=5.0,
+              tip_body=TipBody(lag_offset=0.02, inertia_xx=0.1)),
+    sections=offset_rows, rpm=[0.0, 60.0], bending=FrequencyRequestBending.BOTH))
+check("frequencies, a table with torsion columns from constructors", torsion, FrequencyResponse)
+if torsion.status_code == 200:
+    labels = torsion.parsed.tables[1].rows[1].mode_labels
+    print("  at 60 rpm:", labels[:8])
+    if not any(label.startswith("twist") for label in labels):
+        failures.append(f"torsion: no twist mode among {labels}")
 # Issue 27: a hinged root built with the client's own enum, and BModes' pinned-free deck.
 from spinmodes_client.models import Dimensionless, FrequencyRequestRoot  # noqa: E402
 

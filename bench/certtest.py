@@ -1,95 +1,55 @@
-"""Issue 27: BModes' certification tests, spinmodes' model of docs/model.md §14 beside pyBmodes.
+"""Issue 27: BModes' certification tests through spinmodes' service beside pyBmodes, one run.
 
 For each deck in examples/decks/certtest (BModes' CertTest 01-04 in pyBmodes' file format, at
-BModes' speeds: romg x romg_mult), pyBmodes' own reader reads the deck and its section file,
-and the same inputs go to spinmodes (`cargo run --release -p spinmodes-model --example
-torsion_blade`). Printed, mode by mode: pyBmodes on BModes' 12 elements (what BModes prints),
-pyBmodes converged (768 elements), spinmodes FEM 160, their difference and spinmodes' family.
+BModes' speeds: romg x romg_mult), spinmodes reads the deck as a user does
+(`POST /v1/import/bmodes`, then `POST /v1/frequencies` with FEM 100) and pyBmodes 1.19.1 reads
+the same files. Printed, mode by mode: pyBmodes on BModes' 12 elements (what BModes prints),
+pyBmodes on 768 elements (converged), the reference spinmodes is held to, spinmodes, their
+difference and spinmodes' label.
 
-BModes reads the tip mass unlike a rigid body (docs/model.md §14, "Where BModes differs"): no
-centrifugal pull, no lag softening, and the file's cm_axial as the lateral lever arm. Each deck
-is therefore solved twice by spinmodes: in BModes' reading (to compare the models) and in the
-rigid body's (what spinmodes answers), and pyBmodes once more with the pull, the softening and
-cm_loc put in, which reproduces the rigid body's numbers.
+BModes' tip mass is not a rigid body (docs/model.md §14, "Where BModes differs": no
+centrifugal pull, no lag softening, and on a cantilever the file's cm_axial as the lateral
+lever arm); spinmodes' is. Where a deck has a tip mass, the reference is pyBmodes with the
+pull, the softening and the offsets (cm_loc laterally, cm_axial along the span) put in.
 
     bash bench/certtest.sh
 """
 
-import math
+import json
 import os
-import subprocess
 import sys
 import tempfile
+import urllib.request
 import warnings
-
-import numpy as np
 
 warnings.filterwarnings("ignore")
 import pybmodes.models._pipeline as pipeline  # noqa: E402
 from pybmodes.fem.nondim import TipMassND  # noqa: E402
 from pybmodes.io.bmi import read_bmi  # noqa: E402
-from pybmodes.io.sec_props import read_sec_props  # noqa: E402
 from pybmodes.models import RotatingBlade, Tower  # noqa: E402
 
 DECKS = os.path.join(os.path.dirname(__file__), "..", "examples", "decks", "certtest")
-EXAMPLE = os.path.join(os.path.dirname(__file__), "..", "target", "release", "examples", "torsion_blade")
 MODES = 12
 
 
-def deck_inputs(path, reading):
-    """The description torsion_blade reads, from pyBmodes' parse of the deck. `reading` is
-    "bmodes" (BModes' tip mass) or "rigid" (the tip body as a rigid body has it)."""
+def post(url, path, body):
+    request = urllib.request.Request(url + path, data=json.dumps(body).encode(),
+                                     headers={"content-type": "application/json"})
+    return json.load(urllib.request.urlopen(request))
+
+
+def spinmodes(url, path, elements=100):
+    """The deck imported and solved by the service: Hz and labels at the deck's speed."""
+    main = open(path).read()
     bmi = read_bmi(path)
-    sp = read_sec_props(bmi.resolve_sec_props_path())
-    sc = bmi.scaling
-    tower = bmi.beam_type == 2
-    rpm = 0.0 if tower else bmi.rot_rpm * bmi.rpm_mult
-    lines = [f"length {bmi.radius - bmi.hub_rad}", f"hub {bmi.hub_rad}", f"rpm {rpm}"]
-    t = bmi.tip_mass
-    if t is not None and t.mass > 0:
-        # BModes' file axes to docs/model.md §14's (x span, y lag or side-side, z flap or
-        # fore-aft): the torsion inertia is izz, the rotation about y (flap) iyy, about z ixx
-        # (pyBmodes' remapping; for a tower its fore-aft and side-side swap).
-        if tower:
-            jxx, jyy, jzz, jxy, jyz, jzx = t.izz, t.ixx, t.iyy, -t.izx, -t.ixy, t.iyz
-        else:
-            jxx, jyy, jzz, jxy, jyz, jzx = t.izz, t.iyy, t.ixx, t.iyz, t.ixy, t.izx
-        if reading == "bmodes":
-            lever, axial = (t.cm_axial if not tower else -t.cm_axial), 0.0
-        else:
-            lever, axial = (t.cm_offset if not tower else -t.cm_offset), t.cm_axial
-        lines.append(f"tip {t.mass} {lever} {axial} {jxx} {jyy} {jzz} {jxy} {jyz} {jzx}")
-    wires = getattr(bmi.support, "n_attachments", 0) if tower and bmi.support is not None else 0
-    for i in range(wires):
-        s = bmi.support
-        # BModes' wire set: n wires of stiffness k at th_wire, n k cos²(th) laterally.
-        k = s.n_wires[i] * s.wire_stiffness[i] * math.cos(math.radians(s.th_wire[i])) ** 2
-        lines.append(f"spring {bmi.el_loc[s.node_attach[i] - 1]} {k}")
-    for j in range(len(sp.span_loc)):
-        if tower:
-            twist = cg = et = 0.0
-            edge, edge_iner = sp.flp_stff[j] * sc.flp_stff, sp.flp_iner[j] * sc.flp_iner
-        else:
-            twist = sp.str_tw[j]
-            cg = sp.cg_offst[j] * sc.cg_offst
-            et = sp.tc_offst[j] * sc.tc_offst - sp.sc_offst[j] * sc.sc_offst
-            edge, edge_iner = sp.edge_stff[j] * sc.edge_stff, sp.edge_iner[j] * sc.lag_iner
-        lines.append(
-            "section " + " ".join(str(x) for x in [
-                sp.span_loc[j], twist, sp.mass_den[j] * sc.sec_mass, sp.flp_stff[j] * sc.flp_stff,
-                edge, sp.tor_stff[j] * sc.tor_stff, sp.axial_stff[j] * sc.axial_stff,
-                sp.flp_iner[j] * sc.flp_iner, edge_iner, cg, et]))
-    return lines
-
-
-def spinmodes(path, reading, elements=160):
-    lines = deck_inputs(path, reading) + [f"method fem {elements}", f"modes {MODES}"]
-    with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as f:
-        f.write("\n".join(lines))
-    out = subprocess.run([EXAMPLE, f.name], capture_output=True, text=True, check=True)
-    os.unlink(f.name)
-    rows = [line.split() for line in out.stdout.strip().split("\n")]
-    return [float(r[0]) for r in rows], [r[1] for r in rows]
+    sections = open(bmi.resolve_sec_props_path()).read()
+    imported = post(url, "/v1/import/bmodes",
+                    {"main_file": main, "section_properties_file": sections})
+    request = imported["request"]
+    request["methods"] = [{"method": "fem", "elements": elements}]
+    request["num_frequencies"] = MODES
+    row = post(url, "/v1/frequencies", request)["tables"][0]["rows"][-1]
+    return row["frequencies_hz"], row["mode_labels"]
 
 
 def refined_wire_deck(path, elements):
@@ -126,8 +86,12 @@ def pybmodes(path, nodes=None, rigid_tip=False):
 
         def nondim_tip(*a, **k):
             t = saved[2](*a, **k)
-            t = TipMassND(t.mass, -a[0].cm_offset / a[1].radius, 0.0, t.ixx, t.iyy, t.izz,
-                          t.ixy, t.iyz, t.izx)
+            # cm_loc along the tip's lateral axis (negated for a blade, as pyBmodes reads a
+            # blade's offsets), cm_axial along the span: pyBmodes' own reading for a free or
+            # monopile tower base, which its cantilevered decks replace by cm_axial laterally.
+            lateral = (1.0 if tower else -1.0) * a[0].cm_offset
+            t = TipMassND(t.mass, lateral / a[1].radius, a[0].cm_axial / a[1].radius,
+                          t.ixx, t.iyy, t.izz, t.ixy, t.iyz, t.izx)
             tip["mass"] = t.mass
             return t
 
@@ -160,34 +124,28 @@ def pybmodes(path, nodes=None, rigid_tip=False):
 
 
 def main():
-    subprocess.run(["cargo", "build", "--release", "--locked", "-q", "-p", "spinmodes-model",
-                    "--example", "torsion_blade"], check=True)
+    url = sys.argv[1]
     for name in ["Test01_nonunif_blade", "Test02_blade_with_tip_mass", "Test03_tower",
                  "Test04_wires_supported_tower"]:
         path = os.path.join(DECKS, name + ".bmi")
         bmi = read_bmi(path)
         printed = pybmodes(path)
         converged = pybmodes(path, 769)
-        rigid = bmi.beam_type == 1 and bmi.tip_mass is not None and bmi.tip_mass.mass > 0
-        if rigid:
-            # Like with like: pyBmodes given the tip mass's pull, lag softening and cm_loc.
-            reference = pybmodes(path, 769, rigid_tip=True)
-            ours, family = spinmodes(path, "rigid")
-        else:
-            reference = converged
-            ours, family = spinmodes(path, "bmodes")
+        rigid = bmi.tip_mass is not None and bmi.tip_mass.mass > 0
+        reference = pybmodes(path, 769, rigid_tip=True) if rigid else converged
+        ours, labels = spinmodes(url, path)
         fine = "768" if "wires" not in name else "100 (its wires kept at their heights)"
-        print(f"\n{name}: Hz. pyBmodes on BModes' 12 elements and on {fine}; spinmodes FEM 160")
+        print(f"\n{name}: Hz. pyBmodes on BModes' 12 elements and on {fine}; spinmodes FEM 100")
         if rigid:
-            print("  (the tip mass as a rigid body: 'reference' is pyBmodes on the fine mesh with"
-                  " the tip mass's pull, lag softening and cm_loc put in)")
-        print(" mode  BModes' mesh   converged   reference   spinmodes  difference  family")
+            print("  (reference: pyBmodes on the fine mesh with the tip mass's pull, lag"
+                  " softening and offsets put in)")
+        print(" mode  BModes' mesh   converged   reference   spinmodes  difference  label")
         worst = 0.0
         for i in range(MODES):
             d = ours[i] / reference[i] - 1
             worst = max(worst, abs(d))
             print(f"  {i + 1:2d}  {printed[i]:10.4f}  {converged[i]:10.5f}  {reference[i]:10.5f}"
-                  f"  {ours[i]:10.5f}  {d:+9.1e}   {family[i]}")
+                  f"  {ours[i]:10.5f}  {d:+9.1e}   {labels[i]}")
         print(f"  worst difference against the reference: {worst:.1e}")
 
 

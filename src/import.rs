@@ -58,6 +58,59 @@ pub struct BladeBeam {
     pub precone: f64,
     /// A point mass at the tip (kg).
     pub tip_mass: f64,
+    /// The tip mass's offsets and inertia (`docs/model.md` §14), BModes decks only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_body: Option<BladeTipBody>,
+    /// A tower's tension wires as lateral springs (§14), BModes decks only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub springs: Option<Vec<BladeSpring>>,
+}
+
+/// `beam.tip_body` of an imported deck: the rotor frame of `docs/model.md` §14.
+#[derive(Debug, Clone, Default, Serialize, PartialEq)]
+pub struct BladeTipBody {
+    /// m, along the lag (a tower's side-side) direction.
+    pub lag_offset: f64,
+    /// m, beyond the tip along the span.
+    pub axial_offset: f64,
+    /// kg·m², about the span axis (twist).
+    pub inertia_xx: f64,
+    /// kg·m², about the lag axis (the flap or fore-aft rotation).
+    pub inertia_yy: f64,
+    /// kg·m², about the flap axis (the lag or side-side rotation).
+    pub inertia_zz: f64,
+    /// kg·m².
+    pub inertia_xy: f64,
+    /// kg·m².
+    pub inertia_yz: f64,
+    /// kg·m².
+    pub inertia_zx: f64,
+}
+
+/// One spring of `beam.springs`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BladeSpring {
+    /// `x/L`.
+    pub station: f64,
+    /// N/m in each lateral direction.
+    pub stiffness: f64,
+}
+
+/// The torsion columns of an imported station (`docs/model.md` §14), BModes decks only.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TorsionColumns {
+    /// `GJ`, N·m².
+    pub torsion_stiffness: f64,
+    /// `EA`, N.
+    pub axial_stiffness: f64,
+    /// kg·m.
+    pub flap_inertia: f64,
+    /// kg·m.
+    pub edge_inertia: f64,
+    /// m, from the elastic axis.
+    pub cg_offset: f64,
+    /// m, from the elastic axis.
+    pub tension_centre_offset: f64,
 }
 
 /// One station of an imported table.
@@ -73,6 +126,9 @@ pub struct BladeSection {
     pub edge_stiffness: f64,
     /// Structural twist (degrees).
     pub twist: f64,
+    /// The torsion columns, where the deck gives them.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub torsion: Option<TorsionColumns>,
 }
 
 /// An input the model does not use, with its value (a number, a column or a text).

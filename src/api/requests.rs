@@ -8,11 +8,13 @@ use serde::Deserialize;
 
 use crate::api::endpoints;
 use crate::api::error::ApiError;
-use crate::api::inputs::beam::{BeamInput, DimensionlessInput, Plane, scale};
+use crate::api::inputs::beam::{
+    BeamInput, DimensionlessInput, Plane, SpringInput, TipBodyInput, scale,
+};
 use crate::api::inputs::material::MaterialInput;
 use crate::api::inputs::methods::MethodInput;
 use crate::api::inputs::orientation::{Orientation, Twist};
-use crate::api::inputs::profile::{SectionInput, physical_table};
+use crate::api::inputs::profile::{SectionInput, physical_table, torsion_rows};
 use crate::api::inputs::speeds::SpeedsInput;
 use crate::api::inputs::{Given, RangeInput, count};
 use crate::api::limits::Limits;
@@ -375,6 +377,7 @@ impl StudyRequest {
             lag,
             section: None,
             shear: None,
+            torsion: None,
             gradient_index: physical.as_ref().map(|(_, m)| m.gradient_index),
             problem,
             time_scale,
@@ -389,6 +392,7 @@ impl StudyRequest {
         };
         let study = self.with_coupling(study, limits)?;
         let study = self.with_theory(study, &orientation)?;
+        let study = self.with_torsion(study, &orientation, limits)?;
         Self::check_study_limits(&study, limits)?;
         Ok(study)
     }
@@ -606,6 +610,98 @@ impl StudyRequest {
             ));
         }
         Ok(study)
+    }
+
+    /// Step 7c: lag, flap, twist and stretching (`docs/model.md` §14) when the section table
+    /// gives the torsion columns: both planes, bending-only coupling (the model carries its
+    /// own axial DOF), Euler–Bernoulli, no precone, at most `max_coupled_dofs` bending DOFs a
+    /// method (dense solves); `beam.tip_body` and `beam.springs` only with it.
+    fn with_torsion(
+        &self,
+        study: Study,
+        orientation: &Orientation,
+        limits: &Limits,
+    ) -> Result<Study, ApiError> {
+        let beam = self.beam.as_ref();
+        let rows = match &*self.sections {
+            Some(sections) => torsion_rows(sections)?,
+            None => None,
+        };
+        let Some(rows) = rows else {
+            for (field, given) in [
+                ("tip_body", beam.is_some_and(|b| b.tip_body.is_some())),
+                ("springs", beam.is_some_and(|b| b.springs.is_some())),
+            ] {
+                if given {
+                    return Err(ApiError::invalid(
+                        format!("/beam/{field}"),
+                        "applies to the model with twist (docs/model.md §14): give the \
+                         torsion columns in /sections",
+                    ));
+                }
+            }
+            return Ok(study);
+        };
+        if study.planes() < 2 {
+            return Err(ApiError::invalid(
+                "/bending",
+                "a table with the torsion columns is solved in both planes with its twist: \
+                 bending \"both\"",
+            ));
+        }
+        if study.coupling != Coupling::Bending {
+            return Err(ApiError::invalid(
+                "/coupling",
+                "the model with twist carries its own axial DOF (docs/model.md §14): leave \
+                 coupling out",
+            ));
+        }
+        if study.shear.is_some() {
+            return Err(ApiError::invalid(
+                "/theory",
+                "the model with twist is Euler-Bernoulli's (docs/model.md §14)",
+            ));
+        }
+        if orientation.precone != 0.0 {
+            return Err(ApiError::invalid(
+                orientation.precone_at.clone(),
+                "precone with twist is not modelled (docs/model.md §14; pyBmodes drops it too)",
+            ));
+        }
+        for (i, m) in study.methods.iter().enumerate() {
+            if m.dofs() > limits.model.max_coupled_dofs {
+                return Err(crate::over_limit!(
+                    format!("/methods/{i}"),
+                    limits.model.max_coupled_dofs,
+                    "the model with twist is solved densely: use a coarser mesh",
+                    "{} bending DOFs",
+                    m.dofs()
+                ));
+            }
+        }
+        let b = BeamInput::validate(beam)?;
+        let tip = TipBodyInput::validate(beam.and_then(|b| b.tip_body.as_ref()), b.tip_mass)?;
+        let springs = match beam.and_then(|b| b.springs.as_deref()) {
+            Some(s) => SpringInput::validate(s, limits)?,
+            None => Vec::new(),
+        };
+        let (blade, scales) = spinmodes_model::torsion::Blade::from_physical(
+            b.length,
+            b.hub_radius,
+            orientation.pitch,
+            &rows,
+            tip,
+            &springs,
+            study.problem.root,
+        )
+        .map_err(|e| ApiError::from_model(e, "/sections"))?;
+        Ok(Study {
+            torsion: Some(std::sync::Arc::new(blade)),
+            lag: None,
+            section: None,
+            time_scale: Some(TimeScale::new(scales.time)),
+            ..study
+        })
     }
 
     /// Step 8: the work and the mode-shape values within their limits.

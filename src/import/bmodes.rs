@@ -1,13 +1,18 @@
 //! BModes main (`.bmi`) and section-properties files into a `/v1/frequencies` body. The main
 //! file's inputs are found by the names its lines carry (BModes' own and pyBmodes' spellings),
-//! the section table's columns by their header names; the multipliers of the mass and the
-//! bending stiffnesses are applied, and every input the model does not use (torsion, axial
-//! stiffness, offsets, inertias, tip-mass inertia, BModes' mesh) is listed with its value
-//! where it is not the model's own (a non-zero offset, a multiplier other than 1).
+//! the section table's columns by their header names; every multiplier is applied. Every
+//! input goes into the request (`docs/model.md` §14: the torsion, axial and inertia columns,
+//! the offsets, the tip mass's offsets and inertia, a tower's tension wires as springs), read
+//! as §14 says BModes' equations read it: the tension centre from the shear centre
+//! (`tc_offst − sc_offst`), the c.g. from the reference axis, a tower's section with its edge
+//! columns its flap ones and no twist or offsets. What is listed as not modelled: BModes' own
+//! mesh, an inertia twist other than the structural one, and, with a precone, the torsion
+//! columns (§14 has no precone: the blade is then bent with it, without its twist).
 
 use crate::import::text::Lines;
 use crate::import::{
-    BladeBeam, BladeRequest, BladeSection, ImportError, Imported, NO_TORSION, NotModelled, Value,
+    BladeBeam, BladeRequest, BladeSection, BladeSpring, BladeTipBody, ImportError, Imported,
+    NotModelled, TorsionColumns, Value,
 };
 
 /// What `POST /v1/import/bmodes` takes.
@@ -19,24 +24,41 @@ pub struct BModesFiles<'a> {
     pub section_properties_file: &'a str,
 }
 
-/// The section columns the model reads.
-const USED: [&str; 5] = ["sec_loc", "str_tw", "mass_den", "flp_stff", "edge_stff"];
-
-/// The main file's scalars the model does not use, and why, listed when not zero.
-const TIP_INERTIA: [&str; 8] = [
-    "cm_loc", "cm_axial", "ixx_tip", "iyy_tip", "izz_tip", "ixy_tip", "izx_tip", "iyz_tip",
+/// The section columns, in the order they are read: every one of BModes' (`tw_iner` is
+/// compared with `str_tw`).
+const COLUMNS: [&str; 13] = [
+    "sec_loc",
+    "str_tw",
+    "tw_iner",
+    "mass_den",
+    "flp_iner",
+    "edge_iner",
+    "flp_stff",
+    "edge_stff",
+    "tor_stff",
+    "axial_stff",
+    "cg_offst",
+    "sc_offst",
+    "tc_offst",
 ];
 
-/// The multipliers of inputs the model does not use, listed when not 1.
-const OTHER_MULTIPLIERS: [&str; 7] = [
+/// The multipliers of the columns from `mass_den` on, in [`COLUMNS`]' order.
+const MULTIPLIERS: [&str; 10] = [
+    "sec_mass_mult",
     "flp_iner_mult",
     "lag_iner_mult",
+    "flp_stff_mult",
+    "edge_stff_mult",
     "tor_stff_mult",
     "axial_stff_mult",
     "cg_offst_mult",
     "sc_offst_mult",
     "tc_offst_mult",
 ];
+
+/// Why the torsion columns are left out of a coned blade.
+const PRECONE: &str = "precone with twist is not modelled (docs/model.md §14; pyBmodes drops the \
+     precone instead): the blade is bent with its precone, without twist, stretching or offsets";
 
 /// Reads the files into a request and the inputs it leaves out.
 pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
@@ -57,12 +79,13 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
     if tower
         && let Some((line, support)) = main.optional(&["tow_support"])?
         && support != 0.0
+        && support != 1.0
     {
         return Err(main.error(
             line,
             format!(
-                "tow_support {support}: a free-standing tower (0) is modelled; tension wires \
-                 and platforms are not yet (issue 27)"
+                "tow_support {support}: a free-standing tower (0) and tension wires (1) are \
+                 modelled; platforms and monopiles (2) are not"
             ),
         ));
     }
@@ -115,33 +138,12 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
     let multiplier = |name: &str| -> Result<f64, ImportError> {
         Ok(main.optional(&[name])?.map_or(1.0, |(_, v)| v))
     };
-    let (mass_mult, flap_mult, edge_mult) = (
-        multiplier("sec_mass_mult")?,
-        multiplier("flp_stff_mult")?,
-        multiplier("edge_stff_mult")?,
-    );
+    let multipliers = MULTIPLIERS
+        .iter()
+        .map(|m| multiplier(m))
+        .collect::<Result<Vec<f64>, _>>()?;
+    let precone = angle("precone")?;
     let mut not_modelled = Vec::new();
-    for name in TIP_INERTIA {
-        if let Some((_, v)) = main.optional(&[name])?
-            && v != 0.0
-        {
-            not_modelled.push(NotModelled {
-                name: name.to_string(),
-                value: Value::Number(v),
-                reason: "the tip mass's offset and inertia are not modelled yet (issue 27)",
-            });
-        }
-    }
-    for name in OTHER_MULTIPLIERS {
-        let v = multiplier(name)?;
-        if v != 1.0 {
-            not_modelled.push(NotModelled {
-                name: name.to_string(),
-                value: Value::Number(v),
-                reason: NO_TORSION,
-            });
-        }
-    }
     if let Some((_, n)) = main.optional(&["nselt"])? {
         not_modelled.push(NotModelled {
             name: "nselt".to_string(),
@@ -149,28 +151,69 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
             reason: "BModes' own mesh; spinmodes' methods choose the mesh (its printed values are mesh-limited)",
         });
     }
-    if let Some((_, n)) = main.optional(&["n_attachments"])?
-        && n != 0.0
-    {
-        not_modelled.push(NotModelled {
-            name: "n_attachments".to_string(),
-            value: Value::Number(n),
-            reason: "tension wires are not modelled yet (issue 27)",
-        });
-    }
-    let sections = section_table(
+    let tip_mass = main.optional(&["tip_mass"])?.map_or(0.0, |(_, v)| v);
+    let tip = |name: &str| -> Result<f64, ImportError> {
+        Ok(main.optional(&[name])?.map_or(0.0, |(_, v)| v))
+    };
+    let (ixx, iyy, izz, ixy, izx, iyz) = (
+        tip("ixx_tip")?,
+        tip("iyy_tip")?,
+        tip("izz_tip")?,
+        tip("ixy_tip")?,
+        tip("izx_tip")?,
+        tip("iyz_tip")?,
+    );
+    // BModes' tip axes to §14's (x span, y lag or side-side, z flap or fore-aft), as pyBmodes
+    // remaps them; the c.m. offsets as a rigid body has them (§14, "Where BModes differs").
+    let tip_body = if tower {
+        BladeTipBody {
+            lag_offset: 0.0 - tip("cm_loc")?,
+            axial_offset: tip("cm_axial")?,
+            inertia_xx: izz,
+            inertia_yy: ixx,
+            inertia_zz: iyy,
+            inertia_xy: 0.0 - izx,
+            inertia_yz: 0.0 - ixy,
+            inertia_zx: iyz,
+        }
+    } else {
+        BladeTipBody {
+            lag_offset: tip("cm_loc")?,
+            axial_offset: tip("cm_axial")?,
+            inertia_xx: izz,
+            inertia_yy: iyy,
+            inertia_zz: ixx,
+            inertia_xy: iyz,
+            inertia_yz: ixy,
+            inertia_zx: izx,
+        }
+    };
+    let springs = if tower { wires(&main)? } else { Vec::new() };
+    let (sections, with_torsion) = section_table(
         files.section_properties_file,
-        [mass_mult, flap_mult, edge_mult],
+        &multipliers,
+        tower,
+        precone == 0.0,
         &mut not_modelled,
     )?;
+    let torsion = with_torsion && !sections.is_empty();
+    if !torsion && (tip_body != BladeTipBody::default() || !springs.is_empty()) {
+        not_modelled.push(NotModelled {
+            name: "tip_body".to_string(),
+            value: Value::Text(format!("{tip_body:?}; {} springs", springs.len())),
+            reason: PRECONE,
+        });
+    }
     Ok(Imported {
         request: BladeRequest {
             beam: BladeBeam {
                 length: radius - hub,
                 hub_radius: hub,
                 pitch: angle("bl_thp")?,
-                precone: angle("precone")?,
-                tip_mass: main.optional(&["tip_mass"])?.map_or(0.0, |(_, v)| v),
+                precone,
+                tip_mass,
+                tip_body: torsion.then_some(tip_body),
+                springs: (torsion && !springs.is_empty()).then_some(springs),
             },
             sections,
             rpm: if rpm != 0.0 {
@@ -185,13 +228,83 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
     })
 }
 
-/// The section table, multipliers applied; the columns it does not use, when not the model's
-/// own (non-zero, or an inertia twist other than the structural one), go to `not_modelled`.
+/// A tower's tension wires (`tow_support` 1) as springs at their nodes' stations: each set
+/// of `n_wires` wires of stiffness `wire_stfness` at `th_wire` to the tower axis adds
+/// `n k cos² θ` in each lateral direction (BModes' own reduction, as pyBmodes applies it).
+fn wires(main: &Lines<'_>) -> Result<Vec<BladeSpring>, ImportError> {
+    let support = main.optional(&["tow_support"])?.map_or(0.0, |(_, v)| v);
+    let Some((line, n)) = main.optional(&["n_attachments"])? else {
+        return Ok(Vec::new());
+    };
+    if support != 1.0 || n == 0.0 {
+        return Ok(Vec::new());
+    }
+    if !(n.fract() == 0.0 && (1.0..=2.0).contains(&n)) {
+        return Err(main.error(line, format!("n_attachments {n}: 0, 1 or 2")));
+    }
+    let n = n as usize;
+    let get = |name: &str| -> Result<Vec<f64>, ImportError> {
+        main.numbers(name, n)?
+            .map(|(_, v)| v)
+            .ok_or_else(|| main.error(line, format!("no line gives {n} values of {name}")))
+    };
+    let (count, nodes, stiffness, angle) = (
+        get("n_wires")?,
+        get("node_attach")?,
+        get("wire_stfness")?,
+        get("th_wire")?,
+    );
+    let el_loc = element_nodes(main)?;
+    (0..n)
+        .map(|i| {
+            let node = nodes[i];
+            if !(node.fract() == 0.0 && node >= 2.0 && (node as usize) <= el_loc.len()) {
+                return Err(main.error(
+                    line,
+                    format!(
+                        "node_attach {node}: a node of the mesh, 2 to {}",
+                        el_loc.len()
+                    ),
+                ));
+            }
+            Ok(BladeSpring {
+                station: el_loc[node as usize - 1],
+                stiffness: count[i] * stiffness[i] * angle[i].to_radians().cos().powi(2),
+            })
+        })
+        .collect()
+}
+
+/// BModes' mesh nodes `el_loc` (the line after the one naming them), `nselt + 1` of them.
+fn element_nodes(main: &Lines<'_>) -> Result<Vec<f64>, ImportError> {
+    let (line, n) = main.number(&["nselt"])?;
+    let at = main
+        .position("el_loc")
+        .ok_or_else(|| main.error(line, "no el_loc line after nselt"))?;
+    let text = main.line(at + 1, "the el_loc values")?;
+    let values: Option<Vec<f64>> = text
+        .split_whitespace()
+        .map(crate::import::text::parse)
+        .collect();
+    match values {
+        Some(v) if v.len() as f64 == n + 1.0 => Ok(v),
+        _ => Err(main.error(
+            at + 1,
+            format!("expected nselt + 1 = {} el_loc values", n + 1.0),
+        )),
+    }
+}
+
+/// The section table, every multiplier applied (a tower's as BModes overwrites it: its edge
+/// columns its flap ones, no twist and no offsets), and whether its torsion columns are
+/// carried (not with a precone: they go to `not_modelled`).
 fn section_table(
     text: &str,
-    [mass, flap, edge]: [f64; 3],
+    multipliers: &[f64],
+    tower: bool,
+    torsion: bool,
     not_modelled: &mut Vec<NotModelled>,
-) -> Result<Vec<BladeSection>, ImportError> {
+) -> Result<(Vec<BladeSection>, bool), ImportError> {
     let file = Lines::new("section_properties_file", text);
     let (count_line, count) = file.number(&["n_secs"])?;
     if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
@@ -208,8 +321,8 @@ fn section_table(
     })?;
     let header = file.line(header_line, "the column names")?;
     let names: Vec<String> = header.split_whitespace().map(str::to_string).collect();
-    let mut used = [0; 5];
-    for (slot, name) in used.iter_mut().zip(USED) {
+    let mut at = [0; 13];
+    for (slot, name) in at.iter_mut().zip(COLUMNS) {
         *slot = names
             .iter()
             .position(|n| n.eq_ignore_ascii_case(name))
@@ -224,35 +337,70 @@ fn section_table(
             })?;
     }
     let rows = file.rows(header_line + 2, count as usize, &names)?;
-    let column = |k: usize| rows.iter().map(|r| r[k]).collect::<Vec<f64>>();
-    let twist = column(used[1]);
-    for (k, name) in names.iter().enumerate().filter(|(k, _)| !used.contains(k)) {
-        let values = column(k);
-        let own = if name.eq_ignore_ascii_case("tw_iner") {
-            values == twist
-        } else {
-            values.iter().all(|v| *v == 0.0)
-        };
-        if !own {
+    // Column `k` of COLUMNS, its multiplier applied (from mass_den on).
+    let column = |k: usize| -> Vec<f64> {
+        let m = if k >= 3 { multipliers[k - 3] } else { 1.0 };
+        rows.iter().map(|r| r[at[k]] * m).collect()
+    };
+    let zero = vec![0.0; rows.len()];
+    let (twist, inertia_twist) = if tower {
+        (zero.clone(), zero.clone())
+    } else {
+        (column(1), column(2))
+    };
+    if inertia_twist != twist {
+        not_modelled.push(NotModelled {
+            name: "tw_iner".to_string(),
+            value: Value::Column(inertia_twist),
+            reason: "the inertia axes' twist differs from the structural twist: BModes' \
+                     equations (as pyBmodes solves them) and docs/model.md §14 take the \
+                     inertia axes at the structural twist",
+        });
+    }
+    let (flap_iner, flap) = (column(4), column(6));
+    let (edge_iner, edge) = if tower {
+        (flap_iner.clone(), flap.clone())
+    } else {
+        (column(5), column(7))
+    };
+    let offset = |k: usize| if tower { zero.clone() } else { column(k) };
+    let (cg, sc, tc) = (offset(10), offset(11), offset(12));
+    let (gj, ea, mass, station) = (column(8), column(9), column(3), column(0));
+    if !torsion {
+        for (k, values) in [
+            (4, &flap_iner),
+            (5, &edge_iner),
+            (8, &gj),
+            (9, &ea),
+            (10, &cg),
+            (11, &sc),
+            (12, &tc),
+        ] {
             not_modelled.push(NotModelled {
-                name: name.clone(),
-                value: Value::Column(values),
-                reason: if name.eq_ignore_ascii_case("tw_iner") {
-                    "the inertia axes' twist differs from the structural twist: the model takes them as one"
-                } else {
-                    NO_TORSION
-                },
+                name: COLUMNS[k].to_string(),
+                value: Value::Column(values.clone()),
+                reason: PRECONE,
             });
         }
     }
-    Ok(rows
-        .iter()
-        .map(|r| BladeSection {
-            station: r[used[0]],
-            twist: r[used[1]],
-            mass_per_length: r[used[2]] * mass,
-            flap_stiffness: r[used[3]] * flap,
-            edge_stiffness: r[used[4]] * edge,
-        })
-        .collect())
+    Ok((
+        (0..rows.len())
+            .map(|i| BladeSection {
+                station: station[i],
+                twist: twist[i],
+                mass_per_length: mass[i],
+                flap_stiffness: flap[i],
+                edge_stiffness: edge[i],
+                torsion: torsion.then(|| TorsionColumns {
+                    torsion_stiffness: gj[i],
+                    axial_stiffness: ea[i],
+                    flap_inertia: flap_iner[i],
+                    edge_inertia: edge_iner[i],
+                    cg_offset: cg[i],
+                    tension_centre_offset: tc[i] - sc[i],
+                }),
+            })
+            .collect(),
+        torsion,
+    ))
 }

@@ -90,6 +90,7 @@ pub fn import(files: ElastoDynFiles<'_>) -> Result<Imported, ImportError> {
     let sections = rows
         .iter()
         .map(|r| BladeSection {
+            torsion: None,
             station: r[used[0]],
             twist: r[used[1]],
             mass_per_length: r[used[2]] * factors[0],
@@ -223,6 +224,8 @@ fn rotor(
             pitch: pitch.unwrap_or(0.0),
             precone: precone.unwrap_or(0.0),
             tip_mass: tip_mass.unwrap_or(0.0),
+            tip_body: None,
+            springs: None,
         },
         rpm,
     ))

@@ -71,6 +71,34 @@ impl<'a> Lines<'a> {
         }
     }
 
+    /// The `count` numbers before `name` on a `v1 v2 …  name  description` line (BModes'
+    /// tension-wire lines give one value per attachment), when a line gives them.
+    pub fn numbers(
+        &self,
+        name: &str,
+        count: usize,
+    ) -> Result<Option<(usize, Vec<f64>)>, ImportError> {
+        let found = self.lines.iter().enumerate().find(|(_, line)| {
+            line.split_whitespace()
+                .nth(count)
+                .is_some_and(|w| w.trim_end_matches(':').eq_ignore_ascii_case(name))
+        });
+        let Some((i, line)) = found else {
+            return Ok(None);
+        };
+        let values: Option<Vec<f64>> = line.split_whitespace().take(count).map(parse).collect();
+        match values {
+            Some(v) => Ok(Some((i + 1, v))),
+            None => Err(self.error(
+                i + 1,
+                format!(
+                    "expected {count} numbers before {name}, found {:?}",
+                    line.trim()
+                ),
+            )),
+        }
+    }
+
     /// The line number (1-based) of the first line containing `marker`, case-insensitive.
     pub fn position(&self, marker: &str) -> Option<usize> {
         let marker = marker.to_ascii_lowercase();

@@ -452,6 +452,11 @@ async fn every_limit_is_served_and_declared_with_its_value() {
             "{table}"
         );
     }
+    assert_eq!(
+        schemas["Beam"]["properties"]["springs"]["maxItems"],
+        json!(l.model.max_sections),
+        "Beam.springs"
+    );
     for field in ["width_ratio", "thickness_ratio"] {
         let p = &schemas["Taper"]["properties"][field];
         assert_eq!(

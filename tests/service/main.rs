@@ -16,6 +16,7 @@ mod pinned;
 mod server;
 mod shutdown;
 mod thick;
+mod torsion;
 mod towers;
 mod tracking;
 mod transient;

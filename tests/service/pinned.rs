@@ -200,7 +200,7 @@ async fn the_rotating_pinned_free_cable_beside_pybmodes_and_birs_closed_form() {
                 row[field] = json!(row[field].as_f64().unwrap() * scale);
             }
         }
-        let (status, answer) = s.post("/v1/frequencies", &solve(400, &soft)).await;
+        let (status, answer) = s.post("/v1/frequencies", &solve(100, &soft)).await;
         assert_eq!(status, 200, "{answer}");
         let fine = flap_rad_s(&answer["tables"][0], 1);
         let worst = fine

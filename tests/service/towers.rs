@@ -19,7 +19,7 @@ async fn a_bmodes_tower_imports_and_answers_blevins_tip_mass_cantilever() {
     assert_eq!(status, 200, "{imported}");
     assert_eq!(imported["request"]["rpm"], json!([0.0]));
     let mut request = imported["request"].clone();
-    request["methods"] = json!([{"method": "fem", "elements": 200}]);
+    request["methods"] = json!([{"method": "fem", "elements": 100}]);
     request["num_frequencies"] = json!(2);
     let (status, answer) = s.post("/v1/frequencies", &request).await;
     assert_eq!(status, 200, "{answer}");
@@ -56,10 +56,10 @@ async fn a_bmodes_tower_imports_and_answers_blevins_tip_mass_cantilever() {
             "{g} against pyBmodes {printed}"
         );
     }
-    // Tension wires and platforms are not modelled yet: a 422 naming the line.
+    // Platforms and monopiles (tow_support 2) are not modelled: a 422 naming the line.
     let wired = include_str!("../../examples/decks/tower_topmass.bmi").replacen(
         "0         tow_support",
-        "1         tow_support",
+        "2         tow_support",
         1,
     );
     let (status, problem) = s

@@ -254,7 +254,8 @@ async fn both_planes_answer_on_the_tables_and_are_refused_where_they_do_not_appl
     let (_, _, csv) = s.post_accept("/v1/frequencies", "text/csv", &body).await;
     let header = csv.lines().next().unwrap();
     assert!(
-        header.contains("mode_label_4 [flap|lag|axial k]") && header.ends_with("flap_share_4 [-]"),
+        header.contains("mode_label_4 [flap|lag|twist|axial k]")
+            && header.ends_with("flap_share_4 [-]"),
         "{header}"
     );
     for (path, extra, pointer) in [

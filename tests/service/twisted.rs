@@ -372,20 +372,36 @@ async fn bmodes_decks_import_with_what_they_leave_out() {
         .iter()
         .map(|n| n["name"].as_str().unwrap())
         .collect();
-    for name in ["cg_offst", "sc_offst", "tor_stff", "flp_iner", "nselt"] {
-        assert!(names.contains(&name), "{name} in {names:?}");
-    }
-    assert!(
-        !names.contains(&"tc_offst") && !names.contains(&"tw_iner"),
-        "{names:?}"
-    );
+    // Every input is carried (docs/model.md §14) but BModes' own mesh.
+    assert_eq!(names, ["nselt"]);
+    // Row 3: cg_offst 0.086, sc_offst -0.014, tc_offst 0; the tension centre from the shear
+    // centre, as BModes' equations read it.
+    let row = &request["sections"][3];
+    assert_eq!(row["cg_offset"], 0.086);
+    assert_eq!(row["tension_centre_offset"], 0.014);
+    assert_eq!(row["torsion_stiffness"], 235.50e6);
+    assert_eq!(request["beam"]["tip_body"]["inertia_xx"], 0.0);
     let (status, answer) = s.post("/v1/frequencies", request).await;
     assert_eq!(status, 200, "{answer}");
+    let labels = &answer["tables"][1]["rows"][1]["mode_labels"];
+    assert!(
+        labels.as_array().unwrap().iter().any(|l| l == "twist 1"),
+        "{labels}"
+    );
+    // A coned blade: §14 has no precone, so the torsion columns are listed and left out.
     let body = json!({"main_file": deck("01_nrel5mw_land_blade.bmi"),
         "section_properties_file": deck("01_nrel5mw_land_blade_sec_props.dat")});
     let (status, imported) = s.post("/v1/import/bmodes", &body).await;
     assert_eq!(status, 200, "{imported}");
     assert_eq!(imported["request"]["beam"]["precone"], -2.5);
+    assert!(imported["request"]["sections"][0]["torsion_stiffness"].is_null());
+    let listed = imported["not_modelled"].as_array().unwrap();
+    assert!(
+        listed
+            .iter()
+            .any(|n| n["name"] == "tor_stff" && n["reason"].as_str().unwrap().contains("precone")),
+        "{listed:?}"
+    );
 }
 
 /// A malformed file is 422 at its field, the detail naming the line and what was expected.

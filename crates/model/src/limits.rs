@@ -31,7 +31,8 @@ pub struct ModelLimits {
     /// Most frequencies a converged reference gives.
     pub max_reference_frequencies: usize,
     /// Most transverse DOFs per method for the coupled models (dense solves of twice the
-    /// size; gyroscopic: an SVD of four times).
+    /// size; gyroscopic: an SVD of four times), and bending DOFs per method for the model
+    /// with twist (`docs/model.md` §14: a dense solve of four times).
     pub max_coupled_dofs: usize,
     /// Most transverse DOFs per method in a transient (a dense LU of up to twice that per
     /// step).

@@ -61,6 +61,10 @@ pub struct Study {
     /// A Timoshenko study (`problem.theory` is [`crate::problem::Theory::Timoshenko`]): the
     /// section's shear ratio and rotary inertia (`docs/model.md` §12).
     pub shear: Option<std::sync::Arc<crate::thick::ShearSection>>,
+    /// A study of lag, flap, twist and stretching with section offsets (`docs/model.md` §14):
+    /// the blade, whose groups replace `problem`'s (its `T` is `time_scale`). Each method's
+    /// table is [`crate::torsion::system::TorsionSystem`]'s.
+    pub torsion: Option<std::sync::Arc<crate::torsion::Blade>>,
 }
 
 /// The chordwise (lag) family of a study of both planes: its problem and section. The
@@ -104,6 +108,7 @@ impl Study {
             lag: None,
             section: None,
             shear: None,
+            torsion: None,
         }
     }
 
@@ -122,6 +127,17 @@ impl Study {
             return self.families().iter().map(Study::work).sum();
         }
         let speeds = self.speeds.len() as f64;
+        if let Some(blade) = &self.torsion {
+            use crate::torsion::system::{assembly_cost, dofs, modes_cost};
+            return self
+                .methods
+                .iter()
+                .map(|m| {
+                    assembly_cost(m, blade.stations().len(), blade.root)
+                        + speeds * modes_cost(dofs(m, blade.root))
+                })
+                .sum();
+        }
         let methods: f64 = self
             .methods
             .iter()
@@ -170,7 +186,7 @@ impl Study {
 
     /// How many planes are solved: 2 for `bending: "both"`, else 1.
     pub fn planes(&self) -> usize {
-        1 + usize::from(self.lag.is_some() || self.section.is_some())
+        1 + usize::from(self.lag.is_some() || self.section.is_some() || self.torsion.is_some())
     }
 
     /// The families solved: the study itself; for `bending: "both"` with the section angle
@@ -314,6 +330,13 @@ pub struct ModalRow {
     /// (`shapes` holds the dominant one, as it holds each mode's own plane for the planes
     /// apart).
     pub components: Option<Vec<[Vec<f64>; 2]>>,
+    /// Lag, flap, twist and stretching (`docs/model.md` §14): each mode's twist share of
+    /// kinetic energy (the flap share is `flap_shares`', the axial `axial_fractions`', the
+    /// lag share the rest).
+    pub twist_shares: Option<Vec<f64>>,
+    /// §14 with shapes: each mode's twist `φ(β)` (radians per unit tip deflection, signed as
+    /// `shapes`).
+    pub twists: Option<Vec<Vec<f64>>>,
 }
 
 impl ModalRow {
@@ -394,7 +417,14 @@ pub fn solve(study: &Study, cache: &ModelCache) -> Result<Solved, StudyError> {
             merge_families(solved)
         });
     }
-    let mut tables = if study.coupling == Coupling::Bending {
+    let mut tables = if let Some(blade) = &study.torsion {
+        study
+            .methods
+            .iter()
+            .enumerate()
+            .map(|(i, d)| torsion_table(study, blade, i, d))
+            .collect::<Result<_, _>>()?
+    } else if study.coupling == Coupling::Bending {
         bending_tables(study, cache)?
     } else {
         study
@@ -516,6 +546,8 @@ fn modal_row(speed: Speed, s: crate::solve::SpeedSolution, study: &Study) -> Mod
                 .collect()
         }),
         axial_fractions: None,
+        twist_shares: None,
+        twists: None,
         deviations: None,
         families: None,
         vectors: None,
@@ -593,7 +625,90 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
                 vectors: Some(vectors),
                 flap_shares: None,
                 components: None,
+                twist_shares: None,
+                twists: None,
             })
+        })
+        .collect::<Result<_, StudyError>>()?;
+    Ok(MethodTable {
+        discretization: *d,
+        dofs: system.dofs(),
+        num_frequencies: k,
+        cache: None,
+        assembly_seconds: None,
+        solve_seconds: start.elapsed().as_secs_f64(),
+        rows,
+    })
+}
+
+/// One method's table of `docs/model.md` §14: the four fields assembled for the blade (not
+/// cached: dense, at the sizes the limits allow), solved at each `γ` for twice
+/// `num_frequencies` modes (as both planes are). Each mode's shares,
+/// vector (tracking) and, with stations, its shapes: the dominant bending component in
+/// `shapes`, both in `components`, the twist in `twists`, scaled so that the dominant
+/// component's tip is 1 (a twist mode: so that its tip twist is 1).
+fn torsion_table(
+    study: &Study,
+    blade: &crate::torsion::Blade,
+    i: usize,
+    d: &Discretization,
+) -> Result<MethodTable, StudyError> {
+    use crate::torsion::system::TorsionSystem;
+    let start = Instant::now();
+    let system = TorsionSystem::assemble(d, blade).map_err(StudyError::at(StudyPart::Method(i)))?;
+    // `num_frequencies` per family of the two planes, as §11's coupled blade is asked.
+    let k = (2 * study.num_frequencies).min(system.dofs());
+    let stations = study.mode_shape_stations;
+    let rows = study
+        .speeds
+        .iter()
+        .map(|&speed| {
+            let modes = system
+                .modes(speed.speed_ratio, k)
+                .map_err(StudyError::at(StudyPart::Method(i)))?;
+            let mut row = ModalRow {
+                speed,
+                eigenvalues: modes.iter().map(|m| m.eigenvalue).collect(),
+                shapes: None,
+                axial_fractions: Some(modes.iter().map(|m| m.shares[3]).collect()),
+                deviations: None,
+                families: None,
+                vectors: Some(modes.iter().map(|m| m.vector.clone()).collect()),
+                flap_shares: Some(modes.iter().map(|m| m.shares[1]).collect()),
+                components: None,
+                twist_shares: Some(modes.iter().map(|m| m.shares[2]).collect()),
+                twists: None,
+            };
+            if stations > 0 {
+                let betas = crate::solve::stations(stations);
+                let (mut shapes, mut components, mut twists) = (vec![], vec![], vec![]);
+                for m in &modes {
+                    let at: Vec<[f64; 4]> = betas
+                        .iter()
+                        .map(|&b| system.shape_at(&m.coefficients, b))
+                        .collect();
+                    let lag_dominant = m.shares[0] > m.shares[1];
+                    let tip = at[at.len() - 1];
+                    let reference = match m.family() {
+                        2 => tip[2],
+                        _ if lag_dominant => tip[0],
+                        _ => tip[1],
+                    };
+                    let scale = if reference != 0.0 {
+                        1.0 / reference
+                    } else {
+                        1.0
+                    };
+                    let field = |f: usize| at.iter().map(|x| x[f] * scale).collect::<Vec<f64>>();
+                    shapes.push(if lag_dominant { field(0) } else { field(1) });
+                    components.push([field(1), field(0)]);
+                    twists.push(field(2));
+                }
+                row.shapes = Some(shapes);
+                row.components = Some(components);
+                row.twists = Some(twists);
+            }
+            Ok(row)
         })
         .collect::<Result<_, StudyError>>()?;
     Ok(MethodTable {
@@ -634,6 +749,8 @@ fn reference_table(
             vectors: None,
             flap_shares: None,
             components: None,
+            twist_shares: None,
+            twists: None,
         })
         .collect();
     let reference: Vec<Vec<Option<f64>>> = rows.iter().map(ModalRow::frequencies).collect();
@@ -708,6 +825,8 @@ pub fn merge_families(solved: Vec<Solved>) -> Solved {
                         vectors: None,
                         flap_shares,
                         components: None,
+                        twist_shares: None,
+                        twists: None,
                     }
                 })
                 .collect();

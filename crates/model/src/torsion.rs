@@ -238,6 +238,25 @@ impl Blade {
             col(&|s| s.tension_offset / length),
             col(&|s| s.twist + pitch),
         ];
+        for (field, k) in [("torsion_stiffness", 3), ("axial_stiffness", 4)] {
+            let ratio = crate::profile::section_ratio(&columns[k]);
+            if ratio > crate::profile::MAX_SECTION_RATIO {
+                return Err(ModelError::invalid(
+                    field,
+                    format!(
+                        "its largest value is {ratio:e} times its smallest, more than {:e}",
+                        crate::profile::MAX_SECTION_RATIO
+                    ),
+                ));
+            }
+        }
+        if columns.iter().flatten().any(|x| !x.is_finite()) {
+            return Err(ModelError::invalid(
+                "sections",
+                "a dimensionless group of the table (docs/model.md §14) is not finite: the \
+                 values are out of range",
+            ));
+        }
         if !(tip.mass.is_finite() && tip.mass >= 0.0) {
             return Err(ModelError::invalid(
                 "tip_mass",
@@ -333,6 +352,17 @@ impl Blade {
             c += self.hub * m + mx;
         }
         c
+    }
+
+    /// Whether any section or the tip body is off the elastic axis (a c.g., tension-centre or
+    /// tip offset, or a product of inertia of the tip body).
+    pub fn has_offsets(&self) -> bool {
+        self.columns[7]
+            .iter()
+            .chain(&self.columns[8])
+            .any(|&x| x != 0.0)
+            || self.tip_offsets != (0.0, 0.0)
+            || self.tip_inertia[3..].iter().any(|&x| x != 0.0)
     }
 
     /// A hashable key of the blade's numbers (for a cache).

@@ -40,6 +40,115 @@ pub struct BeamInput {
     /// The shear correction factor `k` of a Timoshenko beam (`docs/model.md` §12);
     /// [`DEFAULT_SHEAR_FACTOR`] when absent.
     pub shear_factor: Given<f64>,
+    /// A rigid body at the tip (a tower's nacelle) with the torsion columns of a section
+    /// table (`docs/model.md` §14); `tip_mass` is its mass.
+    pub tip_body: Given<TipBodyInput>,
+    /// Lateral springs on the span (a tower's tension wires) with the torsion columns (§14).
+    pub springs: Given<Vec<SpringInput>>,
+}
+
+/// The tip body of `docs/model.md` §14 beyond its mass (`beam.tip_mass`), in the rotor frame
+/// (`x` along the span, `y` lag or side-side, `z` flap or fore-aft); every field default 0.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields, default)]
+pub struct TipBodyInput {
+    /// Centre of mass's offset along `y`, m.
+    pub lag_offset: Given<f64>,
+    /// Centre of mass's offset beyond the tip along the span, m.
+    pub axial_offset: Given<f64>,
+    /// Moments and products of inertia about the centre of mass, kg·m²: `J_xx` (twist).
+    pub inertia_xx: Given<f64>,
+    /// `J_yy` (about the lag axis: the flap rotation).
+    pub inertia_yy: Given<f64>,
+    /// `J_zz` (about the flap axis: the lag rotation).
+    pub inertia_zz: Given<f64>,
+    /// `J_xy`.
+    pub inertia_xy: Given<f64>,
+    /// `J_yz`.
+    pub inertia_yz: Given<f64>,
+    /// `J_zx`.
+    pub inertia_zx: Given<f64>,
+}
+
+/// A lateral spring of `docs/model.md` §14.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields, default)]
+pub struct SpringInput {
+    /// `x/L`, in `(0, 1]`.
+    pub station: Given<f64>,
+    /// N/m, in each lateral direction.
+    pub stiffness: Given<f64>,
+}
+
+objects_only!(TipBodyInput, SpringInput);
+
+impl TipBodyInput {
+    /// The body of mass `mass` (kg): every value finite, the moments non-negative.
+    pub fn validate(
+        input: Option<&Self>,
+        mass: f64,
+    ) -> Result<spinmodes_model::torsion::PhysicalTipBody, ApiError> {
+        let d = Self::default();
+        let b = input.unwrap_or(&d);
+        let at = |f: &str| format!("/beam/tip_body/{f}");
+        let get = |f: &str, v: Option<f64>| crate::api::inputs::finite(&at(f), v.unwrap_or(0.0));
+        let moment = |f: &str, v: Option<f64>| non_negative(&at(f), v.unwrap_or(0.0));
+        Ok(spinmodes_model::torsion::PhysicalTipBody {
+            mass,
+            lag_offset: get("lag_offset", *b.lag_offset)?,
+            axial_offset: get("axial_offset", *b.axial_offset)?,
+            inertia: [
+                moment("inertia_xx", *b.inertia_xx)?,
+                moment("inertia_yy", *b.inertia_yy)?,
+                moment("inertia_zz", *b.inertia_zz)?,
+                get("inertia_xy", *b.inertia_xy)?,
+                get("inertia_yz", *b.inertia_yz)?,
+                get("inertia_zx", *b.inertia_zx)?,
+            ],
+        })
+    }
+}
+
+impl SpringInput {
+    /// The springs at `/beam/springs`: each at `0 < station ≤ 1`, stiffness non-negative, at
+    /// most `max_sections` of them (as many as a table's stations).
+    pub fn validate(
+        springs: &[Self],
+        limits: &Limits,
+    ) -> Result<Vec<spinmodes_model::torsion::PhysicalSpring>, ApiError> {
+        if springs.len() > limits.model.max_sections {
+            return Err(crate::over_limit!(
+                "/beam/springs",
+                limits.model.max_sections,
+                "",
+                "{} springs",
+                springs.len()
+            ));
+        }
+        springs
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let at = |f: &str| format!("/beam/springs/{i}/{f}");
+                let station = s
+                    .station
+                    .ok_or_else(|| ApiError::invalid(at("station"), "is required"))?;
+                if !(station > 0.0 && station <= 1.0) {
+                    return Err(ApiError::invalid(
+                        at("station"),
+                        format!("a spring sits at 0 < x/L <= 1, got {station}"),
+                    ));
+                }
+                let stiffness = s
+                    .stiffness
+                    .ok_or_else(|| ApiError::invalid(at("stiffness"), "is required"))?;
+                Ok(spinmodes_model::torsion::PhysicalSpring {
+                    station,
+                    stiffness: non_negative(&at("stiffness"), stiffness)?,
+                })
+            })
+            .collect()
+    }
 }
 
 /// `k` when absent: 5/6, the rectangle's (Timoshenko's, by the shear energy of a parabolic

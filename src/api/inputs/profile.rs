@@ -37,6 +37,103 @@ pub struct SectionInput {
     pub edge_stiffness: Given<f64>,
     /// Structural twist at the station, degrees (`docs/model.md` §11; linear between).
     pub twist: Given<f64>,
+    /// Torsion stiffness `GJ`, N·m² (`docs/model.md` §14; with the next three, the twist and
+    /// stretching are solved).
+    pub torsion_stiffness: Given<f64>,
+    /// Axial stiffness `EA`, N (§14).
+    pub axial_stiffness: Given<f64>,
+    /// Mass moment of inertia per length about the chord line, kg·m (BModes' `flp_iner`, §14).
+    pub flap_inertia: Given<f64>,
+    /// Mass moment of inertia per length about the axis normal to the chord, kg·m (BModes'
+    /// `edge_iner`, §14).
+    pub edge_inertia: Given<f64>,
+    /// Centre of mass's offset from the elastic axis along the chord, m (default 0, §14).
+    pub cg_offset: Given<f64>,
+    /// Tension centre's offset from the elastic axis along the chord, m (default 0, §14).
+    pub tension_centre_offset: Given<f64>,
+}
+
+/// The §14 columns of a [`SectionInput`], by name.
+pub const TORSION_COLUMNS: [&str; 6] = [
+    "torsion_stiffness",
+    "axial_stiffness",
+    "flap_inertia",
+    "edge_inertia",
+    "cg_offset",
+    "tension_centre_offset",
+];
+
+impl SectionInput {
+    /// The row's §14 columns in [`TORSION_COLUMNS`]' order.
+    pub fn torsion_columns(&self) -> [Option<f64>; 6] {
+        [
+            *self.torsion_stiffness,
+            *self.axial_stiffness,
+            *self.flap_inertia,
+            *self.edge_inertia,
+            *self.cg_offset,
+            *self.tension_centre_offset,
+        ]
+    }
+}
+
+/// The rows of a physical table with the §14 columns (`docs/model.md` §14), or `None` when no
+/// row gives any of them. Where one row gives one, every row gives the stiffnesses and
+/// inertias (the offsets default to 0); each value is checked and pointed at. The stations,
+/// masses and bending stiffnesses are those [`physical_table`] checks.
+pub fn torsion_rows(
+    sections: &[SectionInput],
+) -> Result<Option<Vec<spinmodes_model::torsion::PhysicalSection>>, ApiError> {
+    if !sections
+        .iter()
+        .any(|s| s.torsion_columns().iter().any(Option::is_some))
+    {
+        return Ok(None);
+    }
+    let mut rows = Vec::with_capacity(sections.len());
+    for (i, s) in sections.iter().enumerate() {
+        let at = |field: &str| format!("/sections/{i}/{field}");
+        let [gj, ea, jf, je, cg, tc] = s.torsion_columns();
+        let need = |field: &str, v: Option<f64>, zero_ok: bool| -> Result<f64, ApiError> {
+            let v = v.ok_or_else(|| {
+                ApiError::invalid(
+                    at(field),
+                    "is required in every row where any row gives the torsion columns                      (docs/model.md §14)",
+                )
+            })?;
+            if zero_ok {
+                crate::api::inputs::non_negative(&at(field), v)
+            } else {
+                positive(&at(field), v)
+            }
+        };
+        let required = |field: &str, v: Option<f64>| -> Result<f64, ApiError> {
+            v.ok_or_else(|| ApiError::invalid(at(field), "is required"))
+        };
+        rows.push(spinmodes_model::torsion::PhysicalSection {
+            station: required("station", *s.station)?,
+            twist: s.twist.unwrap_or(0.0),
+            mass_per_length: required("mass_per_length", *s.mass_per_length)?,
+            flap_stiffness: required("flap_stiffness", *s.flap_stiffness)?,
+            edge_stiffness: required("edge_stiffness", *s.edge_stiffness)?,
+            torsion_stiffness: need("torsion_stiffness", gj, false)?,
+            axial_stiffness: need("axial_stiffness", ea, false)?,
+            flap_inertia: need("flap_inertia", jf, true)?,
+            edge_inertia: need("edge_inertia", je, true)?,
+            cg_offset: crate::api::inputs::finite(&at("cg_offset"), cg.unwrap_or(0.0))?,
+            tension_offset: crate::api::inputs::finite(
+                &at("tension_centre_offset"),
+                tc.unwrap_or(0.0),
+            )?,
+        });
+        if rows[i].flap_inertia + rows[i].edge_inertia <= 0.0 {
+            return Err(ApiError::invalid(
+                at("edge_inertia"),
+                "flap_inertia + edge_inertia (the polar mass moment of inertia) must be                  positive: the twist has no inertia otherwise",
+            ));
+        }
+    }
+    Ok(Some(rows))
 }
 
 /// One station of a dimensionless table (values relative to the root's).

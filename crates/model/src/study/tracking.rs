@@ -58,7 +58,16 @@ pub fn shape_weights(stations: usize, profile: &Profile, tip_mass_ratio: f64) ->
 pub fn mode_labels(row: &ModalRow, bending: Bending) -> Vec<String> {
     let kinds: Vec<&'static str> = (0..row.eigenvalues.len())
         .map(|m| {
-            if let Some(families) = &row.families {
+            if let (Some(t), Some(f), Some(a)) =
+                (&row.twist_shares, &row.flap_shares, &row.axial_fractions)
+            {
+                // §14: the field with the largest share of the kinetic energy.
+                let shares = [1.0 - f[m] - t[m] - a[m], f[m], t[m], a[m]];
+                let k = (0..4)
+                    .max_by(|&i, &j| shares[i].total_cmp(&shares[j]))
+                    .unwrap_or(0);
+                crate::torsion::system::FIELDS[k]
+            } else if let Some(families) = &row.families {
                 family_name(families[m])
             } else if let Some(a) = &row.axial_fractions {
                 match mode_type(a[m]) {

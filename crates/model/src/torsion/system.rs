@@ -41,13 +41,17 @@ pub fn modes_cost(n: usize) -> f64 {
 
 /// Work of assembling on a discretisation: every integration point adds the outer product of
 /// the shape functions it touches.
-pub fn assembly_cost(discretization: &Discretization, stations: usize) -> f64 {
+pub fn assembly_cost(
+    discretization: &Discretization,
+    stations: usize,
+    root: crate::problem::Root,
+) -> f64 {
     let points = (discretization.integration_point_count()
         + stations * discretization.points_per_cell())
         * (discretization.points_per_cell() + EXTRA_POINTS)
         / discretization.points_per_cell();
     let touched = 2 * discretization.band_width() + 2 * partner_width(discretization);
-    (points * touched * touched) as f64 + 4.0 * (dofs(discretization) as f64).powi(2)
+    (points * touched * touched) as f64 + 4.0 * (dofs(discretization, root) as f64).powi(2)
 }
 
 /// The number of axial (and twist) shape functions one point touches.
@@ -59,14 +63,14 @@ fn partner_width(discretization: &Discretization) -> usize {
     }
 }
 
-/// The DOFs of the §14 system on a clamped root: `2 n_b + 2 n_a`.
-pub fn dofs(discretization: &Discretization) -> usize {
+/// The DOFs of the §14 system on `root`: `2 n_b + 2 n_a`.
+pub fn dofs(discretization: &Discretization, root: crate::problem::Root) -> usize {
     let axial = match *discretization {
         Discretization::Amm { modes } => modes,
         Discretization::Fem { elements } => 2 * elements,
         Discretization::Pim { nodes, .. } => nodes.saturating_sub(1),
     };
-    2 * discretization.dofs() + 2 * axial
+    2 * discretization.dofs_with(root) + 2 * axial
 }
 
 /// One mode of §14.
@@ -102,13 +106,22 @@ pub struct TorsionSystem {
     mass: Mat<f64>,
     elastic: Mat<f64>,
     centrifugal: Mat<f64>,
+    /// A hinged root without springs: at rest its two rigid rotations are exact modes.
+    rigid_at_rest: bool,
+    /// ... and spinning too, when there is no hub and no offset anywhere (`docs/model.md`
+    /// §13): the lag rotation at `λ = 0`, the flap rotation at `λ = γ²`.
+    rigid_spinning: bool,
 }
 
 impl TorsionSystem {
     /// Assembles `M`, `K_0` and `K_Ω` of `docs/model.md` §14 (the energies there, term by
     /// term; the tip body and the springs at their points).
     pub fn assemble(discretization: &Discretization, blade: &Blade) -> Result<Self, ModelError> {
-        crate::work::charge(assembly_cost(discretization, blade.stations().len()))?;
+        crate::work::charge(assembly_cost(
+            discretization,
+            blade.stations().len(),
+            blade.root,
+        ))?;
         let bending = discretization.build_with(blade.root)?;
         let axial = partner(discretization)?;
         let (nb, na) = (bending.dofs(), axial.dofs());
@@ -269,6 +282,11 @@ impl TorsionSystem {
             mass,
             elastic,
             centrifugal,
+            rigid_at_rest: blade.root == crate::problem::Root::Pinned && blade.springs.is_empty(),
+            rigid_spinning: blade.root == crate::problem::Root::Pinned
+                && blade.springs.is_empty()
+                && blade.hub == 0.0
+                && !blade.has_offsets(),
         })
     }
 
@@ -310,7 +328,13 @@ impl TorsionSystem {
             .map_err(|e| ModelError::MassNotPositiveDefinite(format!("{e:?}")))?
             .L()
             .to_owned();
-        let (values, coefficients) = match inverted(&self.mass, &stiffness, k) {
+        // Through the factor of K + σM: σ = 0 when K is positive definite, else the first of
+        // 1, 16, 256, 4096 (λ's scale: a blade's lowest modes are of order 1–1e3) that makes it
+        // so (a hinge's rigid modes, a softened lag mode); the direct form for a divergence.
+        let found = [0.0, 1.0, 16.0, 256.0, 4096.0]
+            .iter()
+            .find_map(|&shift| inverted(&self.mass, &stiffness, k, shift));
+        let (mut values, coefficients) = match found {
             Some(found) => found?,
             None => {
                 let a = congruence(&lower, &stiffness);
@@ -328,6 +352,39 @@ impl TorsionSystem {
                 (values[..k].to_vec(), q)
             }
         };
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::EigenSolverFailed(
+                "a non-finite eigenvalue (the section's groups are out of range)".into(),
+            ));
+        }
+        // A hinge's rigid rotations are exact modes (`docs/model.md` §13): at rest `λ = 0`
+        // twice; spinning without hub or offsets, the lag one at 0 and the flap one at `γ²`.
+        // The solve returns them with round-off; each is taken for its exact value where the
+        // nearest computed one is within 1e-6 of its distance to the next nearest.
+        let exact: &[f64] = if self.rigid_at_rest && gamma == 0.0 {
+            &[0.0, 0.0]
+        } else if self.rigid_spinning {
+            &[0.0, gamma * gamma]
+        } else {
+            &[]
+        };
+        let mut taken: Vec<usize> = Vec::new();
+        for (t, &target) in exact.iter().enumerate() {
+            // The next mode is the first past this target's own repeats still to be taken.
+            let repeats = exact[t..].iter().filter(|&&x| x == target).count();
+            let mut order: Vec<usize> = (0..values.len()).filter(|i| !taken.contains(i)).collect();
+            order.sort_by(|&a, &b| {
+                (values[a] - target)
+                    .abs()
+                    .total_cmp(&(values[b] - target).abs())
+            });
+            if let (Some(&nearest), Some(&next)) = (order.first(), order.get(repeats))
+                && (values[nearest] - target).abs() <= 1e-6 * (values[next] - target).abs()
+            {
+                values[nearest] = target;
+                taken.push(nearest);
+            }
+        }
         Ok(values
             .into_iter()
             .zip(coefficients)
@@ -394,10 +451,16 @@ impl TorsionSystem {
     }
 }
 
-/// The lowest `k` eigenpairs of `K q = λ M q` through `K = R Rᵀ` (the largest `1/λ` of
-/// `R⁻¹ M R⁻ᵀ`), or `None` when `K` is not positive definite (the caller solves directly).
-fn inverted(mass: &Mat<f64>, stiffness: &Mat<f64>, k: usize) -> Option<Result<Pairs, ModelError>> {
+/// The lowest `k` eigenpairs of `K q = λ M q` through `K + σM = R Rᵀ` (the largest
+/// `1/(λ + σ)` of `R⁻¹ M R⁻ᵀ`), or `None` when `K + σM` is not positive definite.
+fn inverted(
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+    k: usize,
+    shift: f64,
+) -> Option<Result<Pairs, ModelError>> {
     let n = mass.nrows();
+    let stiffness = &Mat::from_fn(n, n, |i, j| stiffness[(i, j)] + shift * mass[(i, j)]);
     let (unit, _) = scaled(stiffness.as_ref());
     let r = unit.llt(Side::Lower).ok()?.L().to_owned();
     let c = congruence(&r, mass);
@@ -415,7 +478,10 @@ fn inverted(mass: &Mat<f64>, stiffness: &Mat<f64>, k: usize) -> Option<Result<Pa
             let column = n - 1 - m;
             let mut q = v.col(column).to_owned();
             r.transpose().solve_upper_triangular_in_place(q.as_mut());
-            (scale / mu[column], q.iter().copied().collect::<Vec<f64>>())
+            (
+                scale / mu[column] - shift,
+                q.iter().copied().collect::<Vec<f64>>(),
+            )
         })
         .unzip();
     Some(Ok((values, vectors)))

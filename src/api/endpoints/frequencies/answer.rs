@@ -265,6 +265,8 @@ impl Row {
             flap_shares: row.flap_shares,
             flap_components,
             lag_components,
+            twist_shares: row.twist_shares,
+            twist_components: row.twists,
         }
     }
 }
@@ -498,6 +500,15 @@ pub struct Row {
     /// `bending: "both"` with shapes: each mode's lag component `v(β)`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lag_components: Option<Vec<Vec<f64>>>,
+    /// A table with the torsion columns (`docs/model.md` §14): each mode's twist share of
+    /// kinetic energy (`flap_shares` and `axial_fractions` give two more, the lag share is the
+    /// rest; the label names the largest).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_shares: Option<Vec<f64>>,
+    /// §14 with shapes: each mode's twist `φ(β)` in radians, signed and scaled as the
+    /// components (per unit tip value of the dominant field).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_components: Option<Vec<Vec<f64>>>,
 }
 
 /// A number as `serde_json` writes it: shortest round-trip digits (`zmij`, as serde_json uses),
@@ -566,6 +577,8 @@ fn rows(out: &mut Vec<u8>, rows: &[Row]) -> Result<(), serde_json::Error> {
             flap_shares,
             flap_components,
             lag_components,
+            twist_shares,
+            twist_components,
         } = row;
         out.extend_from_slice(b"{\"speed_ratio\":");
         number(out, *speed_ratio);
@@ -635,6 +648,14 @@ fn rows(out: &mut Vec<u8>, rows: &[Row]) -> Result<(), serde_json::Error> {
                 serde_json::to_writer(&mut *out, shapes)?;
             }
         }
+        if let Some(xs) = twist_shares {
+            out.extend_from_slice(b",\"twist_shares\":");
+            numbers(out, xs);
+        }
+        if let Some(shapes) = twist_components {
+            out.extend_from_slice(b",\"twist_components\":");
+            serde_json::to_writer(&mut *out, shapes)?;
+        }
         out.push(b'}');
     }
     out.push(b']');
@@ -695,6 +716,8 @@ mod tests {
             flap_shares: full.then(|| xs.to_vec()),
             flap_components: full.then(|| vec![xs.to_vec(), vec![]]),
             lag_components: full.then(|| vec![Vec::new(), xs.to_vec()]),
+            twist_shares: full.then(|| xs.iter().map(|x| -x).collect()),
+            twist_components: full.then(|| vec![xs.to_vec()]),
         }
     }
 

@@ -13,6 +13,8 @@ pub(crate) struct FrequencyColumns {
     labelled: bool,
     /// `bending: "both"`: each mode's flap share.
     shared: bool,
+    /// The torsion columns (`docs/model.md` §14): each mode's twist share.
+    twisted: bool,
 }
 
 impl FrequencyColumns {
@@ -30,6 +32,7 @@ impl FrequencyColumns {
             coupled: rows().any(|r| r.mode_types.is_some()),
             labelled: rows().any(|r| r.mode_labels.is_some()),
             shared: rows().any(|r| r.flap_shares.is_some()),
+            twisted: rows().any(|r| r.twist_shares.is_some()),
         }
     }
 
@@ -57,10 +60,13 @@ impl FrequencyColumns {
             per_mode(&mut h, "axial_fraction", "-");
         }
         if self.labelled {
-            per_mode(&mut h, "mode_label", "flap|lag|axial k");
+            per_mode(&mut h, "mode_label", "flap|lag|twist|axial k");
         }
         if self.shared {
             per_mode(&mut h, "flap_share", "-");
+        }
+        if self.twisted {
+            per_mode(&mut h, "twist_share", "-");
         }
         h
     }
@@ -105,6 +111,10 @@ impl FrequencyColumns {
         }
         if self.shared {
             let shares = row.flap_shares.as_deref().unwrap_or_default();
+            line.extend((0..self.modes).map(|m| cell(shares.get(m).copied())));
+        }
+        if self.twisted {
+            let shares = row.twist_shares.as_deref().unwrap_or_default();
             line.extend((0..self.modes).map(|m| cell(shares.get(m).copied())));
         }
         line

@@ -1,0 +1,262 @@
+//! Lag, flap, twist and stretching with section offsets (`docs/model.md` §14, issue 27) as a
+//! client brings them: a BModes deck imported and answered, the same blade in the library, the
+//! labels, the CSV, the Campbell diagram's tracks and the refusals.
+
+use crate::server::*;
+use serde_json::{Value, json};
+use spinmodes_model::Discretization;
+use spinmodes_model::problem::Root;
+use spinmodes_model::torsion::system::TorsionSystem;
+use spinmodes_model::torsion::{Blade, PhysicalSection, PhysicalTipBody};
+
+fn certtest(name: &str) -> Value {
+    let path = format!("{}/examples/decks/certtest/", env!("CARGO_MANIFEST_DIR"));
+    let main = std::fs::read_to_string(format!("{path}{name}.bmi")).unwrap();
+    let sections = std::fs::read_to_string(format!("{path}blade_sec_props.dat")).unwrap();
+    json!({"main_file": main, "section_properties_file": sections})
+}
+
+/// The imported request's blade, built by the library from the request's own numbers.
+fn library_blade(request: &Value) -> (Blade, f64) {
+    let f = |v: &Value, k: &str| v[k].as_f64().unwrap_or(0.0);
+    let sections: Vec<PhysicalSection> = request["sections"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| PhysicalSection {
+            station: f(r, "station"),
+            twist: f(r, "twist"),
+            mass_per_length: f(r, "mass_per_length"),
+            flap_stiffness: f(r, "flap_stiffness"),
+            edge_stiffness: f(r, "edge_stiffness"),
+            torsion_stiffness: f(r, "torsion_stiffness"),
+            axial_stiffness: f(r, "axial_stiffness"),
+            flap_inertia: f(r, "flap_inertia"),
+            edge_inertia: f(r, "edge_inertia"),
+            cg_offset: f(r, "cg_offset"),
+            tension_offset: f(r, "tension_centre_offset"),
+        })
+        .collect();
+    let beam = &request["beam"];
+    let body = &beam["tip_body"];
+    let tip = PhysicalTipBody {
+        mass: f(beam, "tip_mass"),
+        lag_offset: f(body, "lag_offset"),
+        axial_offset: f(body, "axial_offset"),
+        inertia: ["xx", "yy", "zz", "xy", "yz", "zx"].map(|a| f(body, &format!("inertia_{a}"))),
+    };
+    let (blade, scales) = Blade::from_physical(
+        f(beam, "length"),
+        f(beam, "hub_radius"),
+        f(beam, "pitch"),
+        &sections,
+        tip,
+        &[],
+        Root::Clamped,
+    )
+    .unwrap();
+    (blade, scales.time)
+}
+
+#[tokio::test]
+async fn a_bmodes_blade_with_offsets_answers_its_twist_modes() {
+    let s = Server::start().await;
+    for deck in ["Test01_nonunif_blade", "Test02_blade_with_tip_mass"] {
+        let (status, imported) = s.post("/v1/import/bmodes", &certtest(deck)).await;
+        assert_eq!(status, 200, "{imported}");
+        assert_conforms("ImportResponse", &imported);
+        let mut request = imported["request"].clone();
+        request["methods"] = json!([{"method": "fem", "elements": 40}]);
+        request["num_frequencies"] = json!(6);
+        let (status, answer) = s.post("/v1/frequencies", &request).await;
+        assert_eq!(status, 200, "{answer}");
+        assert_conforms("FrequencyResponse", &answer);
+        let table = &answer["tables"][0];
+        // The library's solve of the same numbers, at the deck's 120 rpm (γ = Ω T).
+        let (blade, t) = library_blade(&request);
+        let system =
+            TorsionSystem::assemble(&Discretization::Fem { elements: 40 }, &blade).unwrap();
+        let row = &table["rows"][1];
+        assert_eq!(row["rpm"], 120.0);
+        let gamma = row["speed_ratio"].as_f64().unwrap();
+        assert!((gamma - 120.0 * std::f64::consts::PI / 30.0 * t).abs() < 1e-12 * gamma);
+        let ours = system.modes(gamma, 12).unwrap();
+        let eigenvalues = row["eigenvalues"].as_array().unwrap();
+        assert_eq!(
+            eigenvalues.len(),
+            12,
+            "num_frequencies per family of the two planes"
+        );
+        for (m, e) in ours.iter().zip(eigenvalues) {
+            let e = e.as_f64().unwrap();
+            assert!(
+                (m.eigenvalue - e).abs() <= 1e-12 * e,
+                "{deck}: {e} against {}",
+                m.eigenvalue
+            );
+        }
+        let labels: Vec<&str> = row["mode_labels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l.as_str().unwrap())
+            .collect();
+        assert_eq!(
+            labels[..6],
+            ["lag 1", "flap 1", "flap 2", "lag 2", "flap 3", "twist 1"],
+            "{deck}"
+        );
+        // Each mode's shares: lag, flap, twist and axial sum to 1, the label's the largest.
+        let share = |k: &str, m: usize| row[k][m].as_f64().unwrap();
+        for (m, label) in labels.iter().enumerate() {
+            let (flap, twist, axial) = (
+                share("flap_shares", m),
+                share("twist_shares", m),
+                share("axial_fractions", m),
+            );
+            let lag = 1.0 - flap - twist - axial;
+            assert!(lag >= -1e-12, "{deck} mode {m}: {lag}");
+            let largest = [lag, flap, twist, axial]
+                .iter()
+                .cloned()
+                .fold(f64::MIN, f64::max);
+            let own = match label.split(' ').next().unwrap() {
+                "lag" => lag,
+                "flap" => flap,
+                "twist" => twist,
+                _ => axial,
+            };
+            assert_eq!(own, largest, "{deck} mode {m} {label}");
+        }
+    }
+    // The CSV carries the twist shares.
+    let (_, imported) = s
+        .post("/v1/import/bmodes", &certtest("Test01_nonunif_blade"))
+        .await;
+    let mut request = imported["request"].clone();
+    request["methods"] = json!([{"method": "pim", "nodes": 41}]);
+    let (status, _, csv) = s.post_accept("/v1/frequencies", "text/csv", &request).await;
+    assert_eq!(status, 200, "{csv}");
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.contains("mode_label_1 [flap|lag|twist|axial k]"),
+        "{header}"
+    );
+    assert!(header.contains("twist_share_1 [-]"), "{header}");
+    // Shapes: each mode's twist beside its two bending components, the dominant tip at 1.
+    request["mode_shapes"] = json!(true);
+    request["mode_shape_stations"] = json!(11);
+    let (status, answer) = s.post("/v1/frequencies", &request).await;
+    assert_eq!(status, 200, "{answer}");
+    let row = &answer["tables"][0]["rows"][1];
+    let twist_mode = row["mode_labels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|l| l == "twist 1")
+        .unwrap();
+    assert_eq!(row["twist_components"][twist_mode][10], 1.0);
+    assert_eq!(row["twist_components"][twist_mode][0], 0.0);
+}
+
+#[tokio::test]
+async fn the_campbell_diagram_tracks_the_twist_mode() {
+    let s = Server::start().await;
+    let (_, imported) = s
+        .post("/v1/import/bmodes", &certtest("Test01_nonunif_blade"))
+        .await;
+    let mut request = imported["request"].clone();
+    request.as_object_mut().unwrap().remove("rpm");
+    request["rpm_range"] = json!({"from": 0.0, "to": 120.0, "steps": 13});
+    request["methods"] = json!([{"method": "fem", "elements": 30}]);
+    request["num_frequencies"] = json!(3);
+    let (status, campbell) = s.post("/v1/campbell", &request).await;
+    assert_eq!(status, 200, "{campbell}");
+    let tracks = campbell["tracks"].as_array().unwrap();
+    let twist = tracks
+        .iter()
+        .find(|t| t["label"] == "twist 1")
+        .unwrap_or_else(|| panic!("{tracks:?}"));
+    // Followed across every speed, every link strong.
+    let points = twist["points"].as_array().unwrap();
+    assert_eq!(points.len(), 13, "{twist}");
+    assert!(points.iter().all(|p| p["weak"] == false), "{twist}");
+}
+
+/// An edit of a request body.
+type Change = Box<dyn Fn(&mut Value)>;
+
+#[tokio::test]
+async fn the_torsion_columns_are_refused_where_they_do_not_apply() {
+    let s = Server::start().await;
+    let (_, imported) = s
+        .post("/v1/import/bmodes", &certtest("Test02_blade_with_tip_mass"))
+        .await;
+    let base = imported["request"].clone();
+    let cases: Vec<(Change, &str)> = vec![
+        // A twisted table in one plane: the twist check of §11 names it first.
+        (
+            Box::new(|r| r["bending"] = json!("flapwise")),
+            "/sections/0/twist",
+        ),
+        (
+            Box::new(|r| r["beam"]["precone"] = json!(2.5)),
+            "/beam/precone",
+        ),
+        (
+            Box::new(|r| r["coupling"] = json!("axial_bending")),
+            "/sections/0/twist",
+        ),
+        (
+            Box::new(|r| {
+                r["sections"][4]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("torsion_stiffness");
+            }),
+            "/sections/4/torsion_stiffness",
+        ),
+        (
+            Box::new(|r| r["sections"][2]["edge_inertia"] = json!(-1.0)),
+            "/sections/2/edge_inertia",
+        ),
+        (
+            Box::new(|r| r["beam"]["tip_body"]["inertia_xx"] = json!(-1.0)),
+            "/beam/tip_body/inertia_xx",
+        ),
+        (
+            Box::new(|r| r["beam"]["springs"] = json!([{"station": 0.0, "stiffness": 1.0}])),
+            "/beam/springs/0/station",
+        ),
+        (
+            Box::new(|r| r["methods"] = json!([{"method": "fem", "elements": 101}])),
+            "/methods/0",
+        ),
+        // Without the torsion columns, the tip body has nothing to join.
+        (
+            Box::new(|r| {
+                for row in r["sections"].as_array_mut().unwrap() {
+                    let row = row.as_object_mut().unwrap();
+                    for k in [
+                        "torsion_stiffness",
+                        "axial_stiffness",
+                        "flap_inertia",
+                        "edge_inertia",
+                        "cg_offset",
+                        "tension_centre_offset",
+                    ] {
+                        row.remove(k);
+                    }
+                }
+            }),
+            "/beam/tip_body",
+        ),
+    ];
+    for (change, pointer) in cases {
+        let mut request = base.clone();
+        change(&mut request);
+        let (status, problem) = s.post("/v1/frequencies", &request).await;
+        assert_eq!(status, 422, "{pointer}: {problem}");
+        assert_eq!(problem["pointer"], pointer, "{problem}");
+    }
+}
