@@ -828,7 +828,7 @@ fn apart(labels: &mut [(f64, f64, &str)], axis: usize, gap: impl Fn(&str, &str) 
     }
 }
 
-/// The colour order of mode labels: by number, then plane (`flap`, `lag`, `axial`), so that
+/// The colour order of mode labels: by number, then family (`flap`, `lag`, `twist`, `axial`), so that
 /// `lag k` is colour `k - 1` in a one-plane figure, and `flap 1, lag 1, flap 2, …` take the
 /// palette in turn when both planes are drawn.
 pub fn colour_order(labels: &mut Vec<String>) {
@@ -836,7 +836,7 @@ pub fn colour_order(labels: &mut Vec<String>) {
         let mut parts = label.rsplitn(2, ' ');
         let number = parts.next().and_then(|n| n.parse().ok()).unwrap_or(0);
         let kind = parts.next().unwrap_or("");
-        let rank = ["flap", "lag", "axial"]
+        let rank = ["flap", "lag", "twist", "axial"]
             .iter()
             .position(|k| *k == kind)
             .unwrap_or(3);

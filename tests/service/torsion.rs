@@ -167,9 +167,10 @@ async fn the_campbell_diagram_tracks_the_twist_mode() {
         .await;
     let mut request = imported["request"].clone();
     request.as_object_mut().unwrap().remove("rpm");
-    request["rpm_range"] = json!({"from": 0.0, "to": 120.0, "steps": 13});
-    request["methods"] = json!([{"method": "fem", "elements": 30}]);
+    request["rpm_range"] = json!({"from": 0.0, "to": 150.0, "steps": 13});
+    request["methods"] = json!([{"method": "fem", "elements": 20}]);
     request["num_frequencies"] = json!(3);
+    request["excitation_orders"] = json!([4, 5]);
     let (status, campbell) = s.post("/v1/campbell", &request).await;
     assert_eq!(status, 200, "{campbell}");
     let tracks = campbell["tracks"].as_array().unwrap();
@@ -181,6 +182,21 @@ async fn the_campbell_diagram_tracks_the_twist_mode() {
     let points = twist["points"].as_array().unwrap();
     assert_eq!(points.len(), 13, "{twist}");
     assert!(points.iter().all(|p| p["weak"] == false), "{twist}");
+    // The crossings are refined on the same model: each lies on its excitation line, named by
+    // its mode's label at the bracket's lower speed (flap 3 meets 5P near 122 rpm).
+    let mut labels = Vec::new();
+    for e in campbell["excitation"].as_array().unwrap() {
+        let order = e["order"].as_f64().unwrap();
+        for c in e["crossings"].as_array().unwrap() {
+            let (g, f) = (
+                c["speed_ratio"].as_f64().unwrap(),
+                c["frequency"].as_f64().unwrap(),
+            );
+            assert!((f - order * g).abs() < 1e-12 * f, "{c}");
+            labels.push(format!("{order}P {}", c["label"].as_str().unwrap()));
+        }
+    }
+    assert!(labels.iter().any(|l| l == "5P flap 3"), "{labels:?}");
 }
 
 /// An edit of a request body.

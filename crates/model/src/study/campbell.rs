@@ -26,6 +26,19 @@ pub fn crossing_work(study: &Study, orders: &[f64]) -> f64 {
             .map(|f| crossing_work(f, orders))
             .sum();
     }
+    if let Some(blade) = &study.torsion {
+        use crate::torsion::system::{dofs, modes_cost};
+        let per_order: f64 = study
+            .methods
+            .iter()
+            .map(|m| {
+                let n = dofs(m, blade.root);
+                let modes = (2 * study.num_frequencies).min(n) as f64;
+                modes * MAX_BISECTION_STEPS as f64 * modes_cost(n)
+            })
+            .sum();
+        return orders.len() as f64 * per_order;
+    }
     if study.coupling != Coupling::Bending {
         return 0.0;
     }
@@ -57,6 +70,8 @@ pub struct Crossing {
     pub mode: usize,
     /// The mode's plane.
     pub family: crate::problem::Bending,
+    /// The mode's family as its label names it (`"flap"`, `"lag"`, `"twist"`, `"axial"`).
+    pub kind: &'static str,
     /// `γ` at the crossing.
     pub speed_ratio: f64,
     /// `ω̄ = order · γ` at the crossing.
@@ -129,6 +144,9 @@ pub fn crossings(
             });
         }
         return crossings(&families.remove(0), solved, cache, orders);
+    }
+    if let Some(blade) = &study.torsion {
+        return torsion_crossings(study, blade, solved, orders);
     }
     let mut budget = crossing_work(study, orders);
     let mut out = Vec::with_capacity(orders.len());
@@ -212,6 +230,114 @@ pub fn crossings(
                         method,
                         mode: number,
                         family,
+                        kind: crate::study::tracking::family_name(family),
+                        speed_ratio: gamma,
+                        frequency: order * gamma,
+                    });
+                }
+            }
+        }
+        out.push(Excitation { order, crossings });
+    }
+    Ok(out)
+}
+
+/// [`crossings`] of a study of `docs/model.md` §14: each bracket of a sign change of
+/// `ω̄_m − order · γ` between neighbouring speeds bisected by single-speed solves of the
+/// method's [`crate::torsion::system::TorsionSystem`], the mode named by its label at the
+/// bracket's lower speed; at most one crossing per order, method and mode is paid for by
+/// [`crossing_work`], as for the bending model.
+fn torsion_crossings(
+    study: &Study,
+    blade: &crate::torsion::Blade,
+    solved: &Solved,
+    orders: &[f64],
+) -> Result<Vec<Excitation>, StudyError> {
+    use crate::torsion::system::{FIELDS, TorsionSystem, dofs, modes_cost};
+    let mut budget = crossing_work(study, orders);
+    let systems = study
+        .methods
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            TorsionSystem::assemble(d, blade).map_err(|error| StudyError {
+                part: StudyPart::Method(i),
+                error,
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut out = Vec::with_capacity(orders.len());
+    for &order in orders {
+        let mut crossings = Vec::new();
+        for (method, (table, system)) in solved.tables.iter().zip(&systems).enumerate() {
+            let cost = modes_cost(dofs(&study.methods[method], blade.root));
+            let mut gap = |gamma: f64, mode: usize| -> Result<Option<f64>, StudyError> {
+                budget -= cost;
+                if budget < 0.0 {
+                    return Err(StudyError {
+                        part: StudyPart::Excitation,
+                        error: crate::ModelError::invalid(
+                            "excitation_orders",
+                            "the modes cross the excitation lines more often than once per \
+                             order, method and mode, and refining every crossing would cost \
+                             more than the request was charged: use fewer orders or speeds",
+                        ),
+                    });
+                }
+                match system.modes(gamma, mode + 1) {
+                    Ok(m) => Ok(frequency(m[mode].eigenvalue).map(|f| f - order * gamma)),
+                    Err(error @ crate::ModelError::Stopped(_)) => Err(StudyError {
+                        part: StudyPart::Excitation,
+                        error,
+                    }),
+                    Err(_) => Ok(None),
+                }
+            };
+            for mode in 0..table.num_frequencies {
+                for pair in table.rows.windows(2) {
+                    let (a, b) = (&pair[0], &pair[1]);
+                    let (Some(fa), Some(fb)) = (
+                        frequency(a.eigenvalues[mode]),
+                        frequency(b.eigenvalues[mode]),
+                    ) else {
+                        continue;
+                    };
+                    let (ga, gb) = (a.speed.speed_ratio, b.speed.speed_ratio);
+                    let (da, db) = (fa - order * ga, fb - order * gb);
+                    if da == 0.0 || da.signum() == db.signum() {
+                        continue;
+                    }
+                    let (mut lo, mut hi, mut dlo) = (ga, gb, da);
+                    for _ in 0..MAX_BISECTION_STEPS {
+                        let mid = 0.5 * (lo + hi);
+                        if mid <= lo || mid >= hi {
+                            break;
+                        }
+                        let Some(dm) = gap(mid, mode)? else { break };
+                        if dm.signum() == dlo.signum() {
+                            lo = mid;
+                            dlo = dm;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    let gamma = 0.5 * (lo + hi);
+                    let label =
+                        &crate::study::tracking::mode_labels(a, study.problem.bending)[mode];
+                    let (kind, number) = label.split_once(' ').unwrap_or(("lag", "1"));
+                    crossings.push(Crossing {
+                        method,
+                        mode: number.parse().unwrap_or(1),
+                        family: if kind == "lag" {
+                            crate::problem::Bending::Chordwise
+                        } else {
+                            crate::problem::Bending::Flapwise
+                        },
+                        kind: FIELDS
+                            .iter()
+                            .find(|f| **f == kind)
+                            .copied()
+                            .unwrap_or("lag"),
                         speed_ratio: gamma,
                         frequency: order * gamma,
                     });

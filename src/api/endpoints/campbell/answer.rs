@@ -179,11 +179,7 @@ impl CampbellResponse {
                     .map(|c| Crossing {
                         method: study.methods[c.method].method(),
                         mode: c.mode,
-                        label: format!(
-                            "{} {}",
-                            spinmodes_model::study::tracking::family_name(c.family),
-                            c.mode
-                        ),
+                        label: format!("{} {}", c.kind, c.mode),
                         speed_ratio: c.speed_ratio,
                         frequency: c.frequency,
                         angular_speed: t.map(|t| t.angular_speed(c.speed_ratio)),

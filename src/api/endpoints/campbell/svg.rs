@@ -79,6 +79,7 @@ pub fn campbell(campbell: &CampbellStudy, response: &CampbellResponse) -> Result
     }
     let coupled_planes = study.lag.as_ref().is_some_and(|l| !l.angle.is_principal());
     let model = match (study.coupling, study.lag.is_some()) {
+        _ if study.torsion.is_some() => "lag, flap, twist and stretching".to_string(),
         (Coupling::Bending, true) if coupled_planes => "flap and lag bending coupled".to_string(),
         (Coupling::Bending, true) => "flapwise and chordwise bending".to_string(),
         (Coupling::Bending, false) => format!("{} bending", study.problem.bending.as_str()),
