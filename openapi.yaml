@@ -1576,6 +1576,14 @@ components:
                       items:
                         type: number
                       description: With bending both, the lag component v(β), scaled as deflection.
+                    twist_share:
+                      type: number
+                      description: With the torsion columns (docs/model.md §14), the mode's twist share of kinetic energy.
+                    twist:
+                      type: array
+                      items:
+                        type: number
+                      description: With the torsion columns, the twist φ(β) in radians, scaled as deflection.
                     polynomial:
                       type: object
                       description: With polynomials true.

@@ -276,3 +276,48 @@ async fn the_torsion_columns_are_refused_where_they_do_not_apply() {
         assert_eq!(problem["pointer"], pointer, "{problem}");
     }
 }
+
+/// pyBmodes' sample cases 01 (a uniform cantilever at rest) and 03 (the same at 6 rad/s,
+/// Wright et al. 1982 / Bir 2009 Table 3a), imported with every column and solved with twist
+/// and stretching: their printed frequencies, to their printed digits (rad/s, 4 decimals), on
+/// the decks' own 20 elements (a uniform beam: BModes' midpoint sampling is exact, so the
+/// meshes are the same). Converged, the third flap mode of 01 is 61.69634 (FEM 100 and AMM 12
+/// agree to 1e-6): the printed 61.6974 is the 20-element mesh's, 1.7e-5 above.
+#[tokio::test]
+async fn pybmodes_sample_blades_answer_their_printed_digits() {
+    let s = Server::start().await;
+    let path = format!("{}/examples/decks/", env!("CARGO_MANIFEST_DIR"));
+    for (deck, printed) in [
+        ("uniform_blade", &[3.5160, 11.1185, 22.0342, 61.6974][..]),
+        (
+            "rotating_blade",
+            &[7.3604, 11.4207, 26.8089, 66.6841, 71.0796][..],
+        ),
+    ] {
+        let read = |f: &str| std::fs::read_to_string(format!("{path}{f}")).unwrap();
+        let body = json!({"main_file": read(&format!("{deck}.bmi")),
+            "section_properties_file": read(&format!("{deck}_sec_props.dat"))});
+        let (status, imported) = s.post("/v1/import/bmodes", &body).await;
+        assert_eq!(status, 200, "{imported}");
+        let mut request = imported["request"].clone();
+        assert!(request["sections"][0]["torsion_stiffness"].is_number());
+        request["methods"] = json!([{"method": "fem", "elements": 20}]);
+        request["num_frequencies"] = json!(4);
+        let (status, answer) = s.post("/v1/frequencies", &request).await;
+        assert_eq!(status, 200, "{answer}");
+        let row = answer["tables"][0]["rows"]
+            .as_array()
+            .unwrap()
+            .last()
+            .unwrap()
+            .clone();
+        for (i, p) in printed.iter().enumerate() {
+            let got = row["frequencies_rad_s"][i].as_f64().unwrap();
+            assert!(
+                (got - p).abs() <= 0.5e-4,
+                "{deck} mode {i} ({}): {got} against pyBmodes' {p}",
+                row["mode_labels"][i]
+            );
+        }
+    }
+}

@@ -185,56 +185,27 @@ pub fn crossings(
                     Err(_) => Ok(None),
                 }
             };
-            for mode in 0..table.num_frequencies {
-                for pair in table.rows.windows(2) {
-                    let (a, b) = (&pair[0], &pair[1]);
-                    let (Some(fa), Some(fb)) = (
-                        frequency(a.eigenvalues[mode]),
-                        frequency(b.eigenvalues[mode]),
-                    ) else {
-                        continue;
-                    };
-                    let (ga, gb) = (a.speed.speed_ratio, b.speed.speed_ratio);
-                    let (da, db) = (fa - order * ga, fb - order * gb);
-                    if da == 0.0 || da.signum() == db.signum() {
-                        continue;
-                    }
-                    let (mut lo, mut hi, mut dlo) = (ga, gb, da);
-                    for _ in 0..MAX_BISECTION_STEPS {
-                        let mid = 0.5 * (lo + hi);
-                        if mid <= lo || mid >= hi {
-                            break;
-                        }
-                        let Some(dm) = gap(mid, mode)? else { break };
-                        if dm.signum() == dlo.signum() {
-                            lo = mid;
-                            dlo = dm;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    let gamma = 0.5 * (lo + hi);
-                    // Both planes coupled: the mode's family and number within it at the
-                    // bracket's lower speed (`docs/model.md` §11).
-                    let (family, number) = match &a.families {
-                        Some(families) => (
-                            families[mode],
-                            families[..=mode]
-                                .iter()
-                                .filter(|&&f| f == families[mode])
-                                .count(),
-                        ),
-                        None => (study.problem.bending, mode + 1),
-                    };
-                    crossings.push(Crossing {
-                        method,
-                        mode: number,
-                        family,
-                        kind: crate::study::tracking::family_name(family),
-                        speed_ratio: gamma,
-                        frequency: order * gamma,
-                    });
-                }
+            for (mode, a, gamma) in bracketed(table, order, &mut gap)? {
+                // Both planes coupled: the mode's family and number within it at the
+                // bracket's lower speed (`docs/model.md` §11).
+                let (family, number) = match &a.families {
+                    Some(families) => (
+                        families[mode],
+                        families[..=mode]
+                            .iter()
+                            .filter(|&&f| f == families[mode])
+                            .count(),
+                    ),
+                    None => (study.problem.bending, mode + 1),
+                };
+                crossings.push(Crossing {
+                    method,
+                    mode: number,
+                    family,
+                    kind: crate::study::tracking::family_name(family),
+                    speed_ratio: gamma,
+                    frequency: order * gamma,
+                });
             }
         }
         out.push(Excitation { order, crossings });
@@ -293,58 +264,71 @@ fn torsion_crossings(
                     Err(_) => Ok(None),
                 }
             };
-            for mode in 0..table.num_frequencies {
-                for pair in table.rows.windows(2) {
-                    let (a, b) = (&pair[0], &pair[1]);
-                    let (Some(fa), Some(fb)) = (
-                        frequency(a.eigenvalues[mode]),
-                        frequency(b.eigenvalues[mode]),
-                    ) else {
-                        continue;
-                    };
-                    let (ga, gb) = (a.speed.speed_ratio, b.speed.speed_ratio);
-                    let (da, db) = (fa - order * ga, fb - order * gb);
-                    if da == 0.0 || da.signum() == db.signum() {
-                        continue;
-                    }
-                    let (mut lo, mut hi, mut dlo) = (ga, gb, da);
-                    for _ in 0..MAX_BISECTION_STEPS {
-                        let mid = 0.5 * (lo + hi);
-                        if mid <= lo || mid >= hi {
-                            break;
-                        }
-                        let Some(dm) = gap(mid, mode)? else { break };
-                        if dm.signum() == dlo.signum() {
-                            lo = mid;
-                            dlo = dm;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    let gamma = 0.5 * (lo + hi);
-                    let label =
-                        &crate::study::tracking::mode_labels(a, study.problem.bending)[mode];
-                    let (kind, number) = label.split_once(' ').unwrap_or(("lag", "1"));
-                    crossings.push(Crossing {
-                        method,
-                        mode: number.parse().unwrap_or(1),
-                        family: if kind == "lag" {
-                            crate::problem::Bending::Chordwise
-                        } else {
-                            crate::problem::Bending::Flapwise
-                        },
-                        kind: FIELDS
-                            .iter()
-                            .find(|f| **f == kind)
-                            .copied()
-                            .unwrap_or("lag"),
-                        speed_ratio: gamma,
-                        frequency: order * gamma,
-                    });
-                }
+            for (mode, a, gamma) in bracketed(table, order, &mut gap)? {
+                let label = &crate::study::tracking::mode_labels(a, study.problem.bending)[mode];
+                let (kind, number) = label.split_once(' ').unwrap_or(("lag", "1"));
+                crossings.push(Crossing {
+                    method,
+                    mode: number.parse().unwrap_or(1),
+                    family: if kind == "lag" {
+                        crate::problem::Bending::Chordwise
+                    } else {
+                        crate::problem::Bending::Flapwise
+                    },
+                    kind: FIELDS
+                        .iter()
+                        .find(|f| **f == kind)
+                        .copied()
+                        .unwrap_or("lag"),
+                    speed_ratio: gamma,
+                    frequency: order * gamma,
+                });
             }
         }
         out.push(Excitation { order, crossings });
+    }
+    Ok(out)
+}
+
+/// Every bracket of a sign change of `ω̄_m − order · γ` between neighbouring speeds of `table`,
+/// bisected by `gap(γ, m)` (at most [`MAX_BISECTION_STEPS`] solves; a `None` ends one): per
+/// crossing, the mode's index, the row at the bracket's lower speed and `γ`.
+fn bracketed<'a>(
+    table: &'a crate::study::MethodTable,
+    order: f64,
+    gap: &mut impl FnMut(f64, usize) -> Result<Option<f64>, StudyError>,
+) -> Result<Vec<(usize, &'a crate::study::ModalRow, f64)>, StudyError> {
+    let mut out = Vec::new();
+    for mode in 0..table.num_frequencies {
+        for pair in table.rows.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            let (Some(fa), Some(fb)) = (
+                frequency(a.eigenvalues[mode]),
+                frequency(b.eigenvalues[mode]),
+            ) else {
+                continue;
+            };
+            let (ga, gb) = (a.speed.speed_ratio, b.speed.speed_ratio);
+            let (da, db) = (fa - order * ga, fb - order * gb);
+            if da == 0.0 || da.signum() == db.signum() {
+                continue;
+            }
+            let (mut lo, mut hi, mut dlo) = (ga, gb, da);
+            for _ in 0..MAX_BISECTION_STEPS {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                let Some(dm) = gap(mid, mode)? else { break };
+                if dm.signum() == dlo.signum() {
+                    lo = mid;
+                    dlo = dm;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push((mode, a, 0.5 * (lo + hi)));
+        }
     }
     Ok(out)
 }

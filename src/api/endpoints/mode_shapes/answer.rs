@@ -57,6 +57,12 @@ pub struct ShapeMode {
     /// `bending: "both"`: the lag component `v(β)`, scaled as `deflection`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lag_deflection: Option<Vec<f64>>,
+    /// With the torsion columns (`docs/model.md` §14): the twist share of kinetic energy.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_share: Option<f64>,
+    /// With the torsion columns: the twist `φ(β)` in radians, scaled as `deflection`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist: Option<Vec<f64>>,
     /// With `polynomials: true`: the ElastoDyn polynomial fitted to `deflection`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub polynomial: Option<PolynomialJson>,
@@ -172,6 +178,8 @@ impl ModeShapesResponse {
                             flap_share: row.flap_shares.as_ref().map(|f| f[m]),
                             flap_deflection,
                             lag_deflection,
+                            twist_share: row.twist_shares.as_ref().map(|t| t[m]),
+                            twist: row.twists.as_ref().map(|t| scaled(&t[m])),
                             polynomial,
                         }
                     })
