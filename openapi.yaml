@@ -1794,6 +1794,15 @@ components:
             The shear correction factor k of a Timoshenko beam (theory timoshenko,
             docs/model.md §12); absent, 5/6 (the rectangle's). 422 with theory euler_bernoulli,
             so no schema default, which a generated client would send.
+        torsion:
+          type: boolean
+          description: |
+            Solve the graded rectangle (beam and material) with its twist and stretching
+            (docs/model.md §14): bending both, uniform, Euler–Bernoulli, no precone; GJ from
+            Saint-Venant's rectangle factor and the grading's weighted shear modulus (each
+            constituent's poisson_ratio), the polar mass moment of inertia from the grading.
+            A section table with the torsion columns is solved so without it (false is then a
+            422); dimensionless requests are a 422.
         tip_body:
           $ref: '#/components/schemas/TipBody'
         springs:

@@ -623,9 +623,22 @@ impl StudyRequest {
         limits: &Limits,
     ) -> Result<Study, ApiError> {
         let beam = self.beam.as_ref();
+        let asked = beam.and_then(|b| *b.torsion);
         let rows = match &*self.sections {
             Some(sections) => torsion_rows(sections)?,
             None => None,
+        };
+        let rows = match (rows, asked) {
+            (Some(_), Some(false)) => {
+                return Err(ApiError::invalid(
+                    "/beam/torsion",
+                    "the table's torsion columns ask for the model with twist: leave torsion \
+                     out",
+                ));
+            }
+            (Some(rows), _) => Some(rows),
+            (None, Some(true)) => Some(self.graded_torsion_rows(&study, orientation)?),
+            (None, _) => None,
         };
         let Some(rows) = rows else {
             for (field, given) in [
@@ -685,7 +698,7 @@ impl StudyRequest {
             Some(s) => SpringInput::validate(s, limits)?,
             None => Vec::new(),
         };
-        let (blade, scales) = spinmodes_model::torsion::Blade::from_physical(
+        let (blade, _) = spinmodes_model::torsion::Blade::from_physical(
             b.length,
             b.hub_radius,
             orientation.pitch,
@@ -699,9 +712,38 @@ impl StudyRequest {
             torsion: Some(std::sync::Arc::new(blade)),
             lag: None,
             section: None,
-            time_scale: Some(TimeScale::new(scales.time)),
             ..study
         })
+    }
+
+    /// `beam.torsion` on the graded beam (`docs/model.md` §14): the rectangle's section
+    /// ([`spinmodes_model::torsion::graded_rectangle`]), uniform, with the beam's linear twist.
+    fn graded_torsion_rows(
+        &self,
+        study: &Study,
+        orientation: &Orientation,
+    ) -> Result<Vec<spinmodes_model::torsion::PhysicalSection>, ApiError> {
+        let Some((beam, material)) = study.physical.as_ref() else {
+            return Err(ApiError::invalid(
+                "/beam/torsion",
+                "is the graded rectangle's (beam and material); a section table gives the \
+                 torsion columns instead (docs/model.md §14)",
+            ));
+        };
+        if !study.profile.is_uniform() {
+            return Err(ApiError::invalid(
+                "/beam/taper",
+                "the graded rectangle with twist is the uniform beam's here (docs/model.md §14)",
+            ));
+        }
+        let poisson = MaterialInput::poisson_ratios(self.material.as_ref())?;
+        let axis = MaterialInput::bending_axis(self.material.as_ref());
+        let mut rows =
+            spinmodes_model::torsion::graded_rectangle(material, beam, poisson, axis).to_vec();
+        if let Twist::Linear(tip) = orientation.twist {
+            rows[1].twist = tip;
+        }
+        Ok(rows)
     }
 
     /// Step 8: the work and the mode-shape values within their limits.

@@ -321,3 +321,62 @@ async fn pybmodes_sample_blades_answer_their_printed_digits() {
         }
     }
 }
+
+/// The paper's graded beam with its twist (`beam.torsion`, `docs/model.md` §14): a homogeneous
+/// square beam's first twist mode is Saint-Venant's in Hz, and the graded beam's modes are
+/// labelled with a twist family; the refusals name the field.
+#[tokio::test]
+async fn the_graded_beam_answers_its_twist_modes() {
+    let s = Server::start().await;
+    // Both constituents aluminium: G = E / 2(1 + ν), J = 0.1406 b h³ for the square.
+    let (e, rho, nu, b, l) = (7.0e10_f64, 2707.0, 0.3, 0.4_f64, 5.0);
+    let metal = json!({"youngs_modulus": e, "density": rho, "poisson_ratio": nu});
+    let body = json!({
+        "beam": {"length": l, "width": b, "thickness": b, "torsion": true},
+        "material": {"ceramic": metal, "metal": metal, "gradient_index": 1.0},
+        "bending": "both",
+        "rpm": [0.0],
+        "methods": [{"method": "fem", "elements": 80}],
+        "num_frequencies": 6,
+    });
+    let (status, answer) = s.post("/v1/frequencies", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_conforms("FrequencyResponse", &answer);
+    let row = &answer["tables"][0]["rows"][0];
+    let labels = row["mode_labels"].as_array().unwrap();
+    let twist = labels.iter().position(|l| l == "twist 1").unwrap();
+    let gj = e / (2.0 * (1.0 + nu)) * 0.140577 * b.powi(4);
+    let ip = rho * b.powi(4) / 6.0;
+    let exact = std::f64::consts::PI / (2.0 * l) * (gj / ip).sqrt() / (2.0 * std::f64::consts::PI);
+    let got = row["frequencies_hz"][twist].as_f64().unwrap();
+    assert!(
+        (got / exact - 1.0).abs() < 1e-5,
+        "{got} Hz against Saint-Venant's {exact}"
+    );
+    // The paper's graded material (its defaults) on a stocky beam (L/h = 10; the paper's
+    // L/h = 250 puts the first twist mode above its 16th bending one), spinning: a twist mode
+    // among its lowest.
+    let body = json!({"beam": {"torsion": true, "length": 1.0, "width": 0.1, "thickness": 0.1},
+        "bending": "both", "rpm": [0.0, 600.0], "num_frequencies": 4});
+    let (status, answer) = s.post("/v1/frequencies", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    let labels = &answer["tables"][1]["rows"][1]["mode_labels"];
+    assert!(
+        labels.as_array().unwrap().iter().any(|l| l == "twist 1"),
+        "{labels}"
+    );
+    for (body, pointer) in [
+        (
+            json!({"beam": {"torsion": true, "taper": {"width_ratio": 0.5}}, "bending": "both"}),
+            "/beam/taper",
+        ),
+        (
+            json!({"beam": {"torsion": true}, "bending": "both", "theory": "timoshenko"}),
+            "/theory",
+        ),
+    ] {
+        let (status, problem) = s.post("/v1/frequencies", &body).await;
+        assert_eq!(status, 422, "{problem}");
+        assert_eq!(problem["pointer"], pointer, "{problem}");
+    }
+}

@@ -641,6 +641,14 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
     })
 }
 
+/// `T_blade / T_study`: the §14 blade's groups are against its root's flap stiffness, the
+/// study's speeds and frequencies against its own `T` (the paper's for the graded beam; the
+/// same for a table, so exactly 1): a speed ratio `γ` is `γ r` for the blade and its `λ` is
+/// `λ / r²` for the study.
+pub(crate) fn torsion_time_ratio(study: &Study, blade: &crate::torsion::Blade) -> f64 {
+    study.time_scale.map_or(1.0, |t| blade.time / t.seconds())
+}
+
 /// One method's table of `docs/model.md` §14: the four fields assembled for the blade (not
 /// cached: dense, at the sizes the limits allow), solved at each `γ` for twice
 /// `num_frequencies` modes (as both planes are). Each mode's shares,
@@ -659,16 +667,17 @@ fn torsion_table(
     // `num_frequencies` per family of the two planes, as §11's coupled blade is asked.
     let k = (2 * study.num_frequencies).min(system.dofs());
     let stations = study.mode_shape_stations;
+    let r = torsion_time_ratio(study, blade);
     let rows = study
         .speeds
         .iter()
         .map(|&speed| {
             let modes = system
-                .modes(speed.speed_ratio, k)
+                .modes(speed.speed_ratio * r, k)
                 .map_err(StudyError::at(StudyPart::Method(i)))?;
             let mut row = ModalRow {
                 speed,
-                eigenvalues: modes.iter().map(|m| m.eigenvalue).collect(),
+                eigenvalues: modes.iter().map(|m| m.eigenvalue / (r * r)).collect(),
                 shapes: None,
                 axial_fractions: Some(modes.iter().map(|m| m.shares[3]).collect()),
                 deviations: None,

@@ -109,30 +109,12 @@ impl ThickIntegrals {
     /// for the power law without pores (`g_1 = e_1 / 2(1 + ν_p)` when the ratios are equal),
     /// else by [`crate::material::through_thickness`].
     pub fn of(material: &crate::material::GradedMaterial, poisson: [f64; 2]) -> Self {
-        let et = material.metal.youngs_modulus;
-        let [nc, nm] = poisson;
         let (e, m) = Self::moments(material);
-        let plain = material.thermal.is_none();
-        let g1 = if plain && nc == nm && material.law != crate::material::GradingLaw::Exponential {
-            e[0] / (2.0 * (1.0 + nm))
-        } else {
-            let g = |e: f64, nu: f64| e / (2.0 * (1.0 + nu));
-            let shear = |z: f64| {
-                let [(eh, el), _, (nuc, num)] = material.faces_at(z, poisson);
-                match material.law {
-                    // §12: the exponential law grades G itself.
-                    crate::material::GradingLaw::Exponential => {
-                        material.property_at(g(eh, nuc), g(el, num), z)
-                    }
-                    _ => {
-                        let v = material.volume_fraction(z);
-                        g(material.youngs_modulus_at(z, 1.0), num + (nuc - num) * v)
-                    }
-                }
-            };
-            crate::material::through_thickness(shear) / et
-        };
-        Self { e, g1, m }
+        Self {
+            e,
+            g1: shear_moment(material, poisson, 0),
+            m,
+        }
     }
 
     /// The Timoshenko section of a beam of length `L` and thickness `h` with shear factor `k`
@@ -164,4 +146,36 @@ impl ThickIntegrals {
             ..section
         })
     }
+}
+
+/// `g_k = ∫G ζ^k dζ / E_t` (`k` 0 or 2) of `material` with Poisson's ratios `[ν_ceramic,
+/// ν_metal]` graded by the same law and `G = E / 2(1 + ν_p)` at each depth (the exponential law
+/// grades `G` itself between the faces' `E / 2(1 + ν_p)`): §12's `g_1` (`k = 0`) and the
+/// twist's `∫G ζ² dζ` of `docs/model.md` §14 (`k = 2`). In closed form without temperature when
+/// the ratios are equal and the law is not the exponential one (`G = E / 2(1 + ν)` at every
+/// depth, so `e_{k+1} / 2(1 + ν)`), else by [`crate::material::through_thickness`].
+pub fn shear_moment(material: &crate::material::GradedMaterial, poisson: [f64; 2], k: i32) -> f64 {
+    let et = material.metal.youngs_modulus;
+    let [nc, nm] = poisson;
+    let plain = material.thermal.is_none();
+    if plain && nc == nm && material.law != crate::material::GradingLaw::Exponential {
+        let (e, _) = ThickIntegrals::moments(material);
+        return e[k as usize] / (2.0 * (1.0 + nm));
+    }
+    let g = |e: f64, nu: f64| e / (2.0 * (1.0 + nu));
+    let shear = |z: f64| {
+        let [(eh, el), _, (nuc, num)] = material.faces_at(z, poisson);
+        let value = match material.law {
+            // §12: the exponential law grades G itself.
+            crate::material::GradingLaw::Exponential => {
+                material.property_at(g(eh, nuc), g(el, num), z)
+            }
+            _ => {
+                let v = material.volume_fraction(z);
+                g(material.youngs_modulus_at(z, 1.0), num + (nuc - num) * v)
+            }
+        };
+        value * z.powi(k)
+    };
+    crate::material::through_thickness(shear) / et
 }

@@ -116,6 +116,67 @@ pub struct Blade {
     pub springs: Vec<(f64, f64)>,
     /// The root's condition (the hinge frees the bending slopes only).
     pub root: Root,
+    /// Its time scale `T = sqrt(m_0 L⁴ / EI_0)`, s (a study of another `T` converts its speeds
+    /// and eigenvalues by the ratio).
+    pub time: f64,
+}
+
+/// Saint-Venant's torsion constant of a homogeneous rectangle, `J = k_1 a c³` with `c ≤ a` its
+/// sides: `k_1 = (1/3) [1 − (192/π⁵)(c/a) Σ_{n odd} tanh(nπa/2c)/n⁵]` (Timoshenko and Goodier,
+/// *Theory of Elasticity*, §109); `k_1 = 0.1406` for a square, `→ 1/3` for a thin strip.
+pub fn rectangle_torsion_factor(aspect: f64) -> f64 {
+    let r = aspect.max(1.0 / aspect);
+    let sum: f64 = (0..50)
+        .map(|i| {
+            let n = (2 * i + 1) as f64;
+            (n * std::f64::consts::PI * r / 2.0).tanh() / n.powi(5)
+        })
+        .sum();
+    (1.0 - 192.0 / (std::f64::consts::PI.powi(5) * r) * sum) / 3.0
+}
+
+/// The graded rectangle of `docs/model.md` §1 as a §14 section, uniform along the span, in SI:
+/// mass `ρ̄bh`; flap stiffness `E_3 b` (or about the neutral axis, `axis`), edge `E_1 b³/12`,
+/// axial `E_1 b`; torsion `GJ = G_w k_1 c³ a` ([`rectangle_torsion_factor`], `c ≤ a` the sides)
+/// with `G_w` the grading's weighted shear modulus: `12 ∫G ζ² dζ` when the thin side is the
+/// graded thickness (exact for the thin strip, where the shear stress is linear through it, and
+/// for a homogeneous section), `∫G dζ` when it is the width (each fibre's own `G` then acts
+/// across the thin width); inertias about the chord line `b ∫ρ y² dy` (about the mid-plane) and
+/// normal to it `ρ̄ h b³/12`; no offsets along the chord (the grading's offsets lie across it and
+/// are not in §14). `poisson` `[ν_ceramic, ν_metal]` as §12's.
+pub fn graded_rectangle(
+    material: &crate::material::GradedMaterial,
+    beam: &crate::problem::Beam,
+    poisson: [f64; 2],
+    axis: crate::material::BendingAxis,
+) -> [PhysicalSection; 2] {
+    let (b, h) = (beam.width, beam.thickness);
+    let (et, rt) = (material.metal.youngs_modulus, material.metal.density);
+    let (e, m) = crate::thick::ThickIntegrals::moments(material);
+    let e3 = match axis {
+        crate::material::BendingAxis::MidPlane => e[2],
+        crate::material::BendingAxis::Neutral => e[2] - e[1] * e[1] / e[0],
+    };
+    let shear = if h <= b {
+        12.0 * crate::thick::shear_moment(material, poisson, 2)
+    } else {
+        crate::thick::shear_moment(material, poisson, 0)
+    };
+    let (thin, wide) = (b.min(h), b.max(h));
+    let section = |station: f64| PhysicalSection {
+        station,
+        twist: 0.0,
+        mass_per_length: rt * m[0] * b * h,
+        flap_stiffness: et * e3 * b * h.powi(3),
+        edge_stiffness: et * e[0] * h * b.powi(3) / 12.0,
+        torsion_stiffness: et * shear * rectangle_torsion_factor(b / h) * thin.powi(3) * wide,
+        axial_stiffness: et * e[0] * b * h,
+        flap_inertia: rt * m[2] * b * h.powi(3),
+        edge_inertia: rt * m[0] * h * b.powi(3) / 12.0,
+        cg_offset: 0.0,
+        tension_offset: 0.0,
+    };
+    [section(0.0), section(1.0)]
 }
 
 /// The SI scales of a [`Blade`]: `T`, and what turns its dimensionless answers back.
@@ -308,6 +369,7 @@ impl Blade {
                 tip_inertia: tip.inertia.map(|j| j / (m0 * length.powi(3))),
                 springs: springs_out,
                 root,
+                time: scales.time,
             },
             scales,
         ))
@@ -387,6 +449,7 @@ impl Blade {
             key.extend([b.to_bits(), k.to_bits()]);
         }
         key.push(self.root as u64);
+        key.push(self.time.to_bits());
         key
     }
 }

@@ -45,6 +45,10 @@ pub struct BeamInput {
     pub tip_body: Given<TipBodyInput>,
     /// Lateral springs on the span (a tower's tension wires) with the torsion columns (§14).
     pub springs: Given<Vec<SpringInput>>,
+    /// The graded rectangle solved with its twist and stretching (`docs/model.md` §14:
+    /// [`spinmodes_model::torsion::graded_rectangle`]); a table with the torsion columns is
+    /// solved so without it.
+    pub torsion: Given<bool>,
 }
 
 /// The tip body of `docs/model.md` §14 beyond its mass (`beam.tip_mass`), in the rotor frame

@@ -226,6 +226,7 @@ fn torsion_crossings(
 ) -> Result<Vec<Excitation>, StudyError> {
     use crate::torsion::system::{FIELDS, TorsionSystem, dofs, modes_cost};
     let mut budget = crossing_work(study, orders);
+    let r = crate::study::torsion_time_ratio(study, blade);
     let systems = study
         .methods
         .iter()
@@ -255,8 +256,8 @@ fn torsion_crossings(
                         ),
                     });
                 }
-                match system.modes(gamma, mode + 1) {
-                    Ok(m) => Ok(frequency(m[mode].eigenvalue).map(|f| f - order * gamma)),
+                match system.modes(gamma * r, mode + 1) {
+                    Ok(m) => Ok(frequency(m[mode].eigenvalue / (r * r)).map(|f| f - order * gamma)),
                     Err(error @ crate::ModelError::Stopped(_)) => Err(StudyError {
                         part: StudyPart::Excitation,
                         error,

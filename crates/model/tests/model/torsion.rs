@@ -340,3 +340,90 @@ fn an_answer_does_not_depend_on_the_units() {
         }
     }
 }
+
+/// The graded rectangle's section (`docs/model.md` §14, `torsion::graded_rectangle`): a
+/// homogeneous square's twist modes are Saint-Venant's, `ω_n = (2n − 1)π/2L sqrt(GJ/ρI_p)`
+/// with `J = 0.1406 b h³`, `I_p = (b h³ + h b³)/12`; a graded thin strip's torsion stiffness is
+/// `(b h³/3) 12 ∫G ζ² dζ` by the test's own quadrature of the power law.
+#[test]
+fn the_graded_rectangle_twists_as_saint_venant_says() {
+    use spinmodes_model::material::{BendingAxis, GradedMaterial, PAPER_CERAMIC, PAPER_METAL};
+    use spinmodes_model::problem::Beam;
+    use spinmodes_model::torsion::{graded_rectangle, rectangle_torsion_factor};
+    assert!((rectangle_torsion_factor(1.0) - 0.1406).abs() < 1e-4);
+    assert!((rectangle_torsion_factor(1e4) - 1.0 / 3.0).abs() < 1e-4);
+    assert_eq!(rectangle_torsion_factor(0.5), rectangle_torsion_factor(2.0));
+    let beam = Beam {
+        length: 5.0,
+        width: 0.4,
+        thickness: 0.4,
+        hub_radius: 0.0,
+        tip_mass: 0.0,
+    };
+    let metal = GradedMaterial::new(PAPER_METAL, PAPER_METAL, 1.0).unwrap();
+    let nu = 0.3;
+    let rows = graded_rectangle(&metal, &beam, [nu, nu], BendingAxis::MidPlane);
+    let (blade, scales) = Blade::from_physical(
+        5.0,
+        0.0,
+        0.0,
+        &rows,
+        PhysicalTipBody::default(),
+        &[],
+        Root::Clamped,
+    )
+    .unwrap();
+    let system = TorsionSystem::assemble(&Discretization::Fem { elements: 100 }, &blade).unwrap();
+    let (e, rho, b, h): (f64, f64, f64, f64) = (7.0e10, 2707.0, 0.4, 0.4);
+    let gj = e / (2.0 * (1.0 + nu)) * rectangle_torsion_factor(1.0) * b * h.powi(3);
+    let ip = rho * (b * h.powi(3) + h * b.powi(3)) / 12.0;
+    let twists: Vec<f64> = system
+        .modes(0.0, 12)
+        .unwrap()
+        .iter()
+        .filter(|m| m.family() == 2)
+        .map(|m| m.eigenvalue.sqrt() / scales.time)
+        .collect();
+    for (n, w) in twists.iter().take(2).enumerate() {
+        let exact = (2 * n + 1) as f64 * std::f64::consts::PI / 10.0 * (gj / ip).sqrt();
+        assert!(
+            (w / exact - 1.0).abs() < 1e-7,
+            "twist {n}: {w} against {exact}"
+        );
+    }
+    assert!(!twists.is_empty());
+    // A graded thin strip (b = 20 h, N = 1, the paper's constituents, ν 0.3 and 0.33).
+    let strip = Beam {
+        width: 2.0,
+        thickness: 0.1,
+        ..beam
+    };
+    let graded = GradedMaterial::new(PAPER_CERAMIC, PAPER_METAL, 1.0).unwrap();
+    let [row, _] = graded_rectangle(&graded, &strip, [0.3, 0.33], BendingAxis::MidPlane);
+    let shear = |zeta: f64| {
+        let v = zeta + 0.5; // the ceramic fraction, N = 1
+        let e = 7.0e10 + (1.51e11 - 7.0e10) * v;
+        e / (2.0 * (1.0 + 0.33 + (0.3 - 0.33) * v))
+    };
+    let n = 2000;
+    let simpson: f64 = (0..=n)
+        .map(|i| {
+            let z = -0.5 + i as f64 / n as f64;
+            let w = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * shear(z) * z * z
+        })
+        .sum::<f64>()
+        / (3.0 * n as f64);
+    let want = 12.0 * simpson * rectangle_torsion_factor(20.0) * 0.1f64.powi(3) * 2.0;
+    assert!(
+        (row.torsion_stiffness / want - 1.0).abs() < 1e-9,
+        "{} against {want}",
+        row.torsion_stiffness
+    );
+}
