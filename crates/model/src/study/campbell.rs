@@ -165,15 +165,7 @@ pub fn crossings(
             let mut gap = |gamma: f64, mode: usize| -> Result<Option<f64>, StudyError> {
                 budget -= cost;
                 if budget < 0.0 {
-                    return Err(StudyError {
-                        part: StudyPart::Excitation,
-                        error: crate::ModelError::invalid(
-                            "excitation_orders",
-                            "the modes cross the excitation lines more often than once per \
-                             order, method and mode, and refining every crossing would cost \
-                             more than the request was charged: use fewer orders or speeds",
-                        ),
-                    });
+                    return Err(too_many_crossings());
                 }
                 match solver.solve(&study.problem, &[gamma], options) {
                     Ok(s) => Ok(s[0].modes[mode].frequency().map(|f| f - order * gamma)),
@@ -246,15 +238,7 @@ fn torsion_crossings(
             let mut gap = |gamma: f64, mode: usize| -> Result<Option<f64>, StudyError> {
                 budget -= cost;
                 if budget < 0.0 {
-                    return Err(StudyError {
-                        part: StudyPart::Excitation,
-                        error: crate::ModelError::invalid(
-                            "excitation_orders",
-                            "the modes cross the excitation lines more often than once per \
-                             order, method and mode, and refining every crossing would cost \
-                             more than the request was charged: use fewer orders or speeds",
-                        ),
-                    });
+                    return Err(too_many_crossings());
                 }
                 match system.modes(gamma * r, mode + 1) {
                     Ok(m) => Ok(frequency(m[mode].eigenvalue / (r * r)).map(|f| f - order * gamma)),
@@ -332,4 +316,17 @@ fn bracketed<'a>(
         }
     }
     Ok(out)
+}
+
+/// The refusal of a diagram whose crossings would cost more than [`crossing_work`] charged.
+fn too_many_crossings() -> StudyError {
+    StudyError {
+        part: StudyPart::Excitation,
+        error: crate::ModelError::invalid(
+            "excitation_orders",
+            "the modes cross the excitation lines more often than once per order, method and \
+             mode, and refining every crossing would cost more than the request was charged: \
+             use fewer orders or speeds",
+        ),
+    }
 }
