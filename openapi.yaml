@@ -437,14 +437,17 @@ paths:
       operationId: importBmodes
       summary: A BModes main (.bmi) file and section-properties file as a /v1/frequencies body.
       description: |
-        Reads the main file's inputs by the names its lines carry (beam_type must be 1, a
-        blade, and hub_conn 1, cantilevered: towers and other roots are issue 27), radius,
-        hub_rad, romg × romg_mult, precone, bl_thp, tip_mass, and the mass and bending-stiffness
-        multipliers, applied; the section table's sec_loc, str_tw, mass_den, flp_stff and
-        edge_stff by their header names. not_modelled lists the inputs the model does not use
-        where they are not its own: non-zero offsets and tip inertias, inertias, torsion and axial
-        stiffness, multipliers other than 1, an inertia twist other than the structural one, and
-        BModes' mesh (nselt). A malformed file is 422 at the file's field with the line.
+        Reads every input of the files (docs/model.md §14) by the names their lines carry:
+        beam_type 1 (a blade) or 2 (a tower, at rest, fore-aft as flap and side-side as lag),
+        hub_conn 1 (cantilevered) or 4 (pinned-free; 2 and 3 are a 422), radius, hub_rad, romg ×
+        romg_mult, precone, bl_thp, the tip mass with its offsets and inertia (beam.tip_body,
+        in §14's frame), a tower's tension wires (tow_support 1, as beam.springs; platforms are
+        a 422), every multiplier applied, and all thirteen section columns by their header
+        names (the tension centre from the shear centre, tc_offst − sc_offst; a tower's section
+        as BModes overwrites it). not_modelled lists BModes' mesh (nselt), an inertia twist
+        other than the structural one, and, for a coned blade, the torsion columns (§14 has no
+        precone: the blade is then bent with its precone, without twist). A malformed file is
+        422 at the file's field with the line.
       requestBody:
         required: true
         content:

@@ -77,25 +77,29 @@ def cable(url):
     theirs = {n: [2 * math.pi * f for f in pybmodes_frequencies(None, n, folder, "cable.bmi", 6)[0]]
               for n in (None, 400)}
     ours = {}
-    for n in (20, 400):
+    for n in (20, 100):  # with twist (§14), dense: at most FEM 100
         body = dict(request, methods=[{"method": "fem", "elements": n}], num_frequencies=4,
                     rpm=request["rpm"][-1:])
         row = post(url, "/v1/frequencies", body)["tables"][0]["rows"][0]
         ours[n] = [f for f, label in zip(row["frequencies_rad_s"], row["mode_labels"])
                    if label.startswith("flap")]
     print(f"\nPinned-free cable at {omega:.7f} rad/s: flap modes, rad/s")
-    print("| mode | Bir Eq. 8 | pyBmodes 20 | pyBmodes 400 | spinmodes FEM 20 | spinmodes FEM 400 "
-          "| FEM 400 vs pyBmodes 400 |")
+    print("| mode | Bir Eq. 8 | pyBmodes 20 | pyBmodes 400 | spinmodes FEM 20 | spinmodes FEM 100 "
+          "| FEM 100 vs pyBmodes 400 |")
     print("|---|---|---|---|---|---|---|")
     for k in range(4):
         bir = omega * math.sqrt((k + 1) * (2 * k + 1))
         a, b = theirs[None][k + 1], theirs[400][k + 1]
         print(f"| flap {k + 1} | {bir:.5f} | {a:.5f} | {b:.5f} | {ours[20][k]:.5f} | "
-              f"{ours[400][k]:.5f} | {100 * (ours[400][k] / b - 1):+.5f} % |")
+              f"{ours[100][k]:.5f} | {100 * (ours[100][k] / b - 1):+.5f} % |")
 
 
 def spinmodes_frequencies(url, request, elements, untwisted=False):
     body = json.loads(json.dumps(request))
+    # A deck imported with its torsion columns is solved with twist (docs/model.md §14), as
+    # pyBmodes solves it, densely: at most max_coupled_dofs bending DOFs, FEM 100.
+    if "torsion_stiffness" in body["sections"][0]:
+        elements = min(elements, 100)
     body["methods"] = [{"method": "fem", "elements": elements}]
     body["num_frequencies"] = 2
     body["rpm"] = body["rpm"][-1:]
@@ -113,6 +117,7 @@ def spinmodes_frequencies(url, request, elements, untwisted=False):
 def main():
     url = sys.argv[1] if len(sys.argv) > 1 else "http://127.0.0.1:8080"
     print(f"pybmodes {pybmodes.__version__}; frequencies in Hz at each deck's rotor speed")
+    print("(spinmodes FEM 400 is FEM 100 for a deck imported with its torsion columns)")
     print("| blade | rpm | mode | pyBmodes 20 | pyBmodes 400 | spinmodes FEM 20 | spinmodes FEM 400 "
           "| FEM 400 vs pyBmodes 400 | untwisted FEM 400 | twist moves |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -202,17 +207,17 @@ def tower(url):
         return [2 * math.pi * f for f in result]
     theirs, theirs_fine = pybmodes_tower(None), pybmodes_tower(400)
     ours = {}
-    for n in (20, 400):
+    for n in (20, 100):  # with twist (§14), dense: at most FEM 100
         body = dict(request, methods=[{"method": "fem", "elements": n}], num_frequencies=3)
         row = post(url, "/v1/frequencies", body)["tables"][0]["rows"][0]
         ours[n] = [fr for fr, label in zip(row["frequencies_rad_s"], row["mode_labels"])
                    if label.startswith("flap")]
     print("\nUniform tower with a top mass (mu = 1), fore-aft modes, rad/s")
-    print("| mode | Blevins | pyBmodes 20 | pyBmodes 400 | spinmodes FEM 20 | spinmodes FEM 400 |")
+    print("| mode | Blevins | pyBmodes 20 | pyBmodes 400 | spinmodes FEM 20 | spinmodes FEM 100 |")
     print("|---|---|---|---|---|---|")
     for k in range(3):
         print(f"| fore-aft {k + 1} | {blevins[k]:.5f} | {theirs[2 * k]:.5f} | "
-              f"{theirs_fine[2 * k]:.5f} | {ours[20][k]:.5f} | {ours[400][k]:.5f} |")
+              f"{theirs_fine[2 * k]:.5f} | {ours[20][k]:.5f} | {ours[100][k]:.5f} |")
 
 
 if __name__ == "__main__":

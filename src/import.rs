@@ -7,9 +7,9 @@
 //! - [`elastodyn`]: `BlFract`, `StrcTwst`, `BMassDen`, `FlpStff`, `EdgStff` by their column
 //!   names, `AdjBlMs`, `AdjFlSt`, `AdjEdSt` applied; from the main file `TipRad`, `HubRad`,
 //!   `RotSpeed`, `PreCone(1)`, `BlPitch(1)`, `TipMass(1)`.
-//! - [`bmodes`]: `radius`, `hub_rad`, `romg` × `romg_mult`, `precone`, `bl_thp`, `tip_mass`,
-//!   the mass and bending-stiffness multipliers applied; `sec_loc`, `str_tw`, `mass_den`,
-//!   `flp_stff`, `edge_stff` from the section file.
+//! - [`bmodes`]: every input (`docs/model.md` §14): `radius`, `hub_rad`, `romg` × `romg_mult`,
+//!   `precone`, `bl_thp`, the tip mass with its offsets and inertia, a tower's tension wires,
+//!   every multiplier applied; all thirteen columns of the section file.
 //!
 //! A malformed file is an [`ImportError`] with the file, the line and what was expected there.
 
@@ -178,8 +178,11 @@ impl std::fmt::Display for ImportError {
 
 impl std::error::Error for ImportError {}
 
-/// Why torsion, axial and offset inputs are left out.
-pub const NO_TORSION: &str =
-    "torsion, axial deformation and section offsets are not modelled yet (issue 27)";
+/// Why an ElastoDyn file's pitch inertias and other columns are left out: ElastoDyn gives no
+/// torsion stiffness, axial stiffness or section inertias, which the model with twist needs
+/// (`docs/model.md` §14, from a BModes deck).
+pub const NO_TORSION: &str = "ElastoDyn gives no torsion stiffness, axial stiffness or section \
+     inertias, so its blade is bent without twist (the model with twist, docs/model.md §14, \
+     takes a BModes deck's columns)";
 /// Why damping and tuning inputs are left out.
 pub const NOT_AN_INPUT: &str = "a simulation input of ElastoDyn (damping, modal tuning, mode shapes), not a structural property";
