@@ -630,15 +630,7 @@ fn coupled_table(study: &Study, i: usize, d: &Discretization) -> Result<MethodTa
             })
         })
         .collect::<Result<_, StudyError>>()?;
-    Ok(MethodTable {
-        discretization: *d,
-        dofs: system.dofs(),
-        num_frequencies: k,
-        cache: None,
-        assembly_seconds: None,
-        solve_seconds: start.elapsed().as_secs_f64(),
-        rows,
-    })
+    Ok(MethodTable::uncached(d, system.dofs(), k, start, rows))
 }
 
 /// `T_blade / T_study`: the §14 blade's groups are against its root's flap stiffness, the
@@ -720,15 +712,28 @@ fn torsion_table(
             Ok(row)
         })
         .collect::<Result<_, StudyError>>()?;
-    Ok(MethodTable {
-        discretization: *d,
-        dofs: system.dofs(),
-        num_frequencies: k,
-        cache: None,
-        assembly_seconds: None,
-        solve_seconds: start.elapsed().as_secs_f64(),
-        rows,
-    })
+    Ok(MethodTable::uncached(d, system.dofs(), k, start, rows))
+}
+
+impl MethodTable {
+    /// A table of a model assembled per request (not cached), timed from `start`.
+    fn uncached(
+        d: &Discretization,
+        dofs: usize,
+        num_frequencies: usize,
+        start: Instant,
+        rows: Vec<ModalRow>,
+    ) -> Self {
+        Self {
+            discretization: *d,
+            dofs,
+            num_frequencies,
+            cache: None,
+            assembly_seconds: None,
+            solve_seconds: start.elapsed().as_secs_f64(),
+            rows,
+        }
+    }
 }
 
 /// The converged reference, and every table's deviations from it.

@@ -426,30 +426,4 @@ impl Blade {
             || self.tip_offsets != (0.0, 0.0)
             || self.tip_inertia[3..].iter().any(|&x| x != 0.0)
     }
-
-    /// A hashable key of the blade's numbers (for a cache).
-    pub fn key(&self) -> Vec<u64> {
-        let mut key: Vec<u64> = self.stations.iter().map(|x| x.to_bits()).collect();
-        for column in &self.columns {
-            key.push(u64::MAX);
-            key.extend(column.iter().map(|x| x.to_bits()));
-        }
-        key.extend(
-            [
-                self.hub,
-                self.tip_mass,
-                self.tip_offsets.0,
-                self.tip_offsets.1,
-            ]
-            .iter()
-            .chain(&self.tip_inertia)
-            .map(|x| x.to_bits()),
-        );
-        for (b, k) in &self.springs {
-            key.extend([b.to_bits(), k.to_bits()]);
-        }
-        key.push(self.root as u64);
-        key.push(self.time.to_bits());
-        key
-    }
 }

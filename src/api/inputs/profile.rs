@@ -53,18 +53,9 @@ pub struct SectionInput {
     pub tension_centre_offset: Given<f64>,
 }
 
-/// The §14 columns of a [`SectionInput`], by name.
-pub const TORSION_COLUMNS: [&str; 6] = [
-    "torsion_stiffness",
-    "axial_stiffness",
-    "flap_inertia",
-    "edge_inertia",
-    "cg_offset",
-    "tension_centre_offset",
-];
-
 impl SectionInput {
-    /// The row's §14 columns in [`TORSION_COLUMNS`]' order.
+    /// The row's §14 columns: torsion, axial, flap and edge inertia, c.g. and tension-centre
+    /// offsets.
     pub fn torsion_columns(&self) -> [Option<f64>; 6] {
         [
             *self.torsion_stiffness,

@@ -104,6 +104,8 @@ pub struct TorsionSystem {
     /// `n_a`: DOFs of `u` (and of `φ`).
     axial_dofs: usize,
     mass: Mat<f64>,
+    /// `L` of `M = L Lᵀ`.
+    mass_factor: Mat<f64>,
     elastic: Mat<f64>,
     centrifugal: Mat<f64>,
     /// A hinged root without springs: at rest its two rigid rotations are exact modes.
@@ -274,12 +276,19 @@ impl TorsionSystem {
                 }
             }
         }
+        // `M = L Lᵀ`, once: the mass does not depend on the speed.
+        let mass_factor = mass
+            .llt(Side::Lower)
+            .map_err(|e| ModelError::MassNotPositiveDefinite(format!("{e:?}")))?
+            .L()
+            .to_owned();
         Ok(Self {
             bending,
             axial,
             bending_dofs: nb,
             axial_dofs: na,
             mass,
+            mass_factor,
             elastic,
             centrifugal,
             rigid_at_rest: blade.root == crate::problem::Root::Pinned && blade.springs.is_empty(),
@@ -293,11 +302,6 @@ impl TorsionSystem {
     /// The number of generalised coordinates.
     pub fn dofs(&self) -> usize {
         self.mass.nrows()
-    }
-
-    /// `M`.
-    pub fn mass(&self) -> &Mat<f64> {
-        &self.mass
     }
 
     /// `K(γ) = K_0 + γ² K_Ω`.
@@ -322,12 +326,7 @@ impl TorsionSystem {
         }
         crate::work::charge(modes_cost(n))?;
         let stiffness = self.stiffness(gamma);
-        let lower = self
-            .mass
-            .llt(Side::Lower)
-            .map_err(|e| ModelError::MassNotPositiveDefinite(format!("{e:?}")))?
-            .L()
-            .to_owned();
+        let lower = &self.mass_factor;
         // Through the factor of K + σM: σ = 0 when K is positive definite, else the first of
         // 1, 16, 256, 4096 (λ's scale: a blade's lowest modes are of order 1–1e3) that makes it
         // so (a hinge's rigid modes, a softened lag mode); the direct form for a divergence.
@@ -337,7 +336,7 @@ impl TorsionSystem {
         let (mut values, coefficients) = match found {
             Some(found) => found?,
             None => {
-                let a = congruence(&lower, &stiffness);
+                let a = congruence(lower, &stiffness);
                 let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
                 let (values, y) = symmetric_eigen(a.as_ref())?;
                 let q = (0..k)
@@ -388,7 +387,7 @@ impl TorsionSystem {
         Ok(values
             .into_iter()
             .zip(coefficients)
-            .map(|(eigenvalue, q)| self.mode(eigenvalue, q, &lower))
+            .map(|(eigenvalue, q)| self.mode(eigenvalue, q, lower))
             .collect())
     }
 

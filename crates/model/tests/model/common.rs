@@ -123,3 +123,30 @@ pub fn rk4_shots<const N: usize>(
         }
     }
 }
+
+/// The determinant of a square matrix by Gaussian elimination with partial pivoting (the
+/// shooting checks' tip determinants).
+pub fn det(mut a: Vec<Vec<f64>>) -> f64 {
+    let n = a.len();
+    let mut d = 1.0;
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        if a[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            a.swap(p, c);
+            d = -d;
+        }
+        d *= a[c][c];
+        for r in c + 1..n {
+            let f = a[r][c] / a[c][c];
+            for k in c..n {
+                a[r][k] -= f * a[c][k];
+            }
+        }
+    }
+    d
+}

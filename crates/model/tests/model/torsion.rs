@@ -32,31 +32,6 @@ struct Groups {
     gamma: f64,
 }
 
-fn det(mut a: Vec<Vec<f64>>) -> f64 {
-    let n = a.len();
-    let mut d = 1.0;
-    for c in 0..n {
-        let p = (c..n)
-            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
-            .unwrap();
-        if a[p][c] == 0.0 {
-            return 0.0;
-        }
-        if p != c {
-            a.swap(p, c);
-            d = -d;
-        }
-        d *= a[c][c];
-        for r in c + 1..n {
-            let f = a[r][c] / a[c][c];
-            for k in c..n {
-                a[r][k] -= f * a[c][k];
-            }
-        }
-    }
-    d
-}
-
 /// The 6×6 tip determinant at `λ` with `steps` RK4 steps per unit length.
 fn tip_determinant(table: &Table, g: Groups, lambda: f64, steps: usize) -> f64 {
     let g2 = g.gamma * g.gamma;
@@ -153,7 +128,7 @@ fn tip_determinant(table: &Table, g: Groups, lambda: f64, steps: usize) -> f64 {
             ]
         })
         .collect();
-    det(rows)
+    crate::common::det(rows)
 }
 
 /// The strong form's lowest `k` frequencies `ω = sqrt(λ)`, Richardson-extrapolated.

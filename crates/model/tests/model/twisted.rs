@@ -160,31 +160,7 @@ fn tip_determinant(blade: &Blade, g: Groups, gamma: f64, lambda: f64, steps: usi
         ]
     };
     let a: [[f64; 4]; 4] = std::array::from_fn(|k| row(&shots[k]));
-    det4(a)
-}
-
-fn det4(mut a: [[f64; 4]; 4]) -> f64 {
-    let mut det = 1.0;
-    for c in 0..4 {
-        let p = (c..4)
-            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
-            .unwrap();
-        if a[p][c] == 0.0 {
-            return 0.0;
-        }
-        if p != c {
-            a.swap(p, c);
-            det = -det;
-        }
-        det *= a[c][c];
-        for r in c + 1..4 {
-            let f = a[r][c] / a[c][c];
-            for k in c..4 {
-                a[r][k] -= f * a[c][k];
-            }
-        }
-    }
-    det
+    crate::common::det(a.iter().map(|r| r.to_vec()).collect())
 }
 
 /// The lowest `k` frequencies `ω̄` by a scan in `ω̄` (steps of 0.4 %) and bisection.
