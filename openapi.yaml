@@ -432,6 +432,54 @@ paths:
           $ref: '#/components/responses/Problem'
         '503':
           $ref: '#/components/responses/Unavailable'
+  /v1/import/elastodyn-tower:
+    post:
+      operationId: importElastodynTower
+      summary: An OpenFAST ElastoDyn tower file, with its main file and blade file, as a /v1/mode-shapes body.
+      description: |
+        Reads the tower file's distributed properties by their column names (HtFract, TMassDen,
+        TwFAStif, TwSSStif) with AdjTwMa, AdjFASt and AdjSSSt applied, the tower's flexible
+        height from the main file (TowerHt less TowerBsHt, or FAST 7's TowerHt + TwrDraft −
+        TwrRBHt), and the rotor–nacelle assembly on its top as one rigid body (beam.tip_mass and
+        beam.tip_body, docs/model.md §14): the nacelle (NacMass at NacCMxn, NacCMyn, NacCMzn,
+        and NacYIner about the yaw axis), the yaw bearing (YawBrMass), the hub (HubMass at HubCM
+        along the shaft from the apex, OverHang, Twr2Shft and ShftTilt placing it) and the
+        blades (NumBl line masses from the blade file, BMassDen × AdjBlMs from HubRad to TipRad
+        along each coned axis, PreCone(k), with TipMass(k)) as their mass at their centre. The
+        hub turns freely about the shaft and the blades are flexible bodies of their own, so
+        neither's rotary inertia follows the tower top (HubIner and GenIner are listed in
+        not_modelled). ElastoDyn's tower has no torsion: the request's table has no torsion
+        columns, so its twist and stretching are held rigid. Answers the request at rest,
+        fore-aft as flap and side-side as lag (post it to /v1/mode-shapes with polynomials true:
+        flap k's polynomial is TwFAMkSh, lag k's TwSSMkSh), and not_modelled: the tower file's
+        damping, tuners and mode-shape coefficients, and the main file's HubIner, GenIner,
+        TwrNodes and platform inertias, each with its value. A malformed file is 422 at the
+        file's field, the detail naming the line and what was expected there.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ElastoDynTowerImportRequest'
+      responses:
+        '200':
+          description: The request and what it leaves out.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ImportResponse'
+        '400':
+          $ref: '#/components/responses/Problem'
+        '408':
+          $ref: '#/components/responses/Problem'
+        '413':
+          $ref: '#/components/responses/Problem'
+        '415':
+          $ref: '#/components/responses/Problem'
+        '422':
+          $ref: '#/components/responses/Problem'
+        '503':
+          $ref: '#/components/responses/Unavailable'
   /v1/import/bmodes:
     post:
       operationId: importBmodes
@@ -1634,6 +1682,20 @@ components:
           type: number
           minimum: 0
           description: HubRad (m); likewise.
+    ElastoDynTowerImportRequest:
+      type: object
+      additionalProperties: false
+      required: [tower_file, main_file, blade_file]
+      properties:
+        tower_file:
+          type: string
+          description: The ElastoDyn tower file's text.
+        main_file:
+          type: string
+          description: The main ElastoDyn file's text (TowerHt, TowerBsHt, the nacelle, hub and rotor geometry and masses).
+        blade_file:
+          type: string
+          description: The ElastoDyn blade file's text (the blades' mass).
     BModesImportRequest:
       type: object
       additionalProperties: false
@@ -1811,7 +1873,7 @@ components:
         springs:
           type: array
           maxItems: 1000
-          description: Lateral springs on the span (a tower's tension wires; docs/model.md §14), at most max_sections of them. Only with the torsion columns in /sections (422 otherwise).
+          description: Lateral springs on the span (a tower's tension wires; docs/model.md §14), at most max_sections of them. With a physical table in /sections (422 otherwise); without its torsion columns the twist and the stretching are held rigid (as beam.tip_body).
           items:
             $ref: '#/components/schemas/Spring'
     TipBody:
@@ -1820,8 +1882,10 @@ components:
       description: |
         The tip mass (beam.tip_mass) as a rigid body (docs/model.md §14): its centre of mass's
         offsets and its inertia tensor about it, in the rotor frame (x along the span, y the lag
-        or side-side direction, z the flap or fore-aft direction). Only with the torsion columns
-        in /sections (422 otherwise); every field absent is 0.
+        or side-side direction, z the flap or fore-aft direction). With a physical table in
+        /sections (422 otherwise): with its torsion columns all four fields move; without them
+        (an ElastoDyn tower) the twist and the stretching are held rigid and the body acts on the
+        bending of both planes. Every field absent is 0.
       properties:
         lag_offset:
           type: number
@@ -1829,6 +1893,9 @@ components:
         axial_offset:
           type: number
           description: m, beyond the tip along the span
+        flap_offset:
+          type: number
+          description: m, along z (a tower's fore-aft); at rest only (a speed other than 0 with it is 422 at /beam/tip_body/flap_offset)
         inertia_xx:
           type: number
           minimum: 0

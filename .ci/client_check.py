@@ -213,6 +213,26 @@ thick = frequencies.sync_detailed(client=client, body=FrequencyRequest(
                       temperature=600.0),
     methods=[MethodType1(method="fem", elements=40)]))
 check("frequencies, a thick beam at 600 K from constructors", thick, FrequencyResponse)
+# Issue 27: the NREL 5-MW tower's ElastoDyn files imported with the client's constructors, and
+# the request posted back as the client's own ModeShapesRequest with polynomials: fore-aft 1 is
+# TwFAM1Sh.
+from spinmodes_client.api.default import import_elastodyn_tower  # noqa: E402
+from spinmodes_client.models import ElastoDynTowerImportRequest  # noqa: E402
+
+tower = import_elastodyn_tower.sync_detailed(client=client, body=ElastoDynTowerImportRequest(
+    tower_file=(decks / "NRELOffshrBsline5MW_Tower.dat").read_text(),
+    main_file=(decks / "NRELOffshrBsline5MW_Onshore_ElastoDyn.dat").read_text(),
+    blade_file=(decks / "NRELOffshrBsline5MW_Blade.dat").read_text()))
+check("import_elastodyn_tower, the OpenFAST NREL 5-MW tower", tower, ImportResponse)
+if tower.status_code == 200:
+    body = dict(tower.parsed.request.to_dict(), polynomials=True, num_frequencies=2,
+                methods=[{"method": "fem", "elements": 50}])
+    shaped = mode_shapes.sync_detailed(client=client, body=ModeShapesRequest.from_dict(body))
+    check("mode_shapes, the imported tower with its polynomials", shaped, ModeShapesResponse)
+    if shaped.status_code == 200:
+        fa1 = next(m for m in shaped.parsed.shapes[0].modes if m.label == "flap 1")
+        print("  TwFAM1Sh:", round(fa1.frequency_hz, 5), "Hz",
+              [round(c, 4) for c in fa1.polynomial.coefficients.to_dict().values()])
 print("healthz:", healthz.sync_detailed(client=client).status_code)
 
 print(f"{len(checks) - len(failures)} passed, {len(failures)} failed")

@@ -68,6 +68,7 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/transient", post(transient::handle))
         .route("/v1/import/elastodyn", post(import::elastodyn))
         .route("/v1/import/bmodes", post(import::bmodes))
+        .route("/v1/import/elastodyn-tower", post(import::elastodyn_tower))
         .route("/v1/methods", get(service::methods))
         .route("/healthz", get(service::healthz))
         .route("/metrics", get(service::metrics_text))

@@ -15,6 +15,7 @@
 
 pub mod bmodes;
 pub mod elastodyn;
+pub mod elastodyn_tower;
 mod text;
 
 use serde::Serialize;
@@ -73,6 +74,9 @@ pub struct BladeTipBody {
     pub lag_offset: f64,
     /// m, beyond the tip along the span.
     pub axial_offset: f64,
+    /// m, along the flap (a tower's fore-aft) direction; ElastoDyn towers only (BModes'
+    /// decks have none).
+    pub flap_offset: f64,
     /// kg·m², about the span axis (twist).
     pub inertia_xx: f64,
     /// kg·m², about the lag axis (the flap or fore-aft rotation).

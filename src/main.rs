@@ -63,6 +63,16 @@ enum ImportCommand {
         #[arg(long)]
         hub_radius: Option<f64>,
     },
+    /// An OpenFAST ElastoDyn tower file, with the main file and the blade file (the RNA on
+    /// its top).
+    ElastodynTower {
+        /// The tower file.
+        tower_file: String,
+        /// The main ElastoDyn file (the tower's height, the nacelle, hub and rotor).
+        main_file: String,
+        /// The blade file (the blades' mass).
+        blade_file: String,
+    },
     /// A BModes main (.bmi) file and its section-properties file.
     Bmodes {
         /// The .bmi file.
@@ -220,6 +230,21 @@ fn import(command: ImportCommand) -> ExitCode {
                 tip_radius,
                 hub_radius,
             })
+            .map_err(|e| format!("spinmodes: {e}"))
+        }),
+        ImportCommand::ElastodynTower {
+            tower_file,
+            main_file,
+            blade_file,
+        } => read(&tower_file).and_then(|tower| {
+            let (main, blade) = (read(&main_file)?, read(&blade_file)?);
+            spinmodes::import::elastodyn_tower::import(
+                spinmodes::import::elastodyn_tower::TowerFiles {
+                    tower_file: &tower,
+                    main_file: &main,
+                    blade_file: &blade,
+                },
+            )
             .map_err(|e| format!("spinmodes: {e}"))
         }),
         ImportCommand::Bmodes {

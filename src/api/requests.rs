@@ -26,6 +26,7 @@ use spinmodes_model::material::GradedMaterial;
 use spinmodes_model::problem::{Beam, Bending, PAPER_SPEED_RATIOS, Problem, Root};
 use spinmodes_model::profile::Profile;
 use spinmodes_model::study::Study;
+use spinmodes_model::torsion::Fields;
 use spinmodes_model::units::{FrequencyUnit, Speed, SpeedUnit, TimeScale};
 
 /// `bending` when absent (the paper's plane), but see [`BENDING_WITH_SECTIONS`].
@@ -640,20 +641,30 @@ impl StudyRequest {
             (None, Some(true)) => Some(self.graded_torsion_rows(&study, orientation)?),
             (None, _) => None,
         };
-        let Some(rows) = rows else {
-            for (field, given) in [
-                ("tip_body", beam.is_some_and(|b| b.tip_body.is_some())),
-                ("springs", beam.is_some_and(|b| b.springs.is_some())),
-            ] {
-                if given {
-                    return Err(ApiError::invalid(
-                        format!("/beam/{field}"),
-                        "applies to the model with twist (docs/model.md §14): give the \
-                         torsion columns in /sections",
-                    ));
+        let body = beam.is_some_and(|b| b.tip_body.is_some() || b.springs.is_some());
+        let (rows, fields) = match (rows, &*self.sections) {
+            (Some(rows), _) => (rows, Fields::All),
+            // A tip body or springs on a table without the torsion columns (an ElastoDyn
+            // tower): §14 with the twist and the stretching held rigid.
+            (None, Some(sections)) if body => (
+                crate::api::inputs::profile::bending_rows(sections)?,
+                Fields::Bending,
+            ),
+            (None, _) => {
+                for (field, given) in [
+                    ("tip_body", beam.is_some_and(|b| b.tip_body.is_some())),
+                    ("springs", beam.is_some_and(|b| b.springs.is_some())),
+                ] {
+                    if given {
+                        return Err(ApiError::invalid(
+                            format!("/beam/{field}"),
+                            "applies to a physical section table (docs/model.md §14): give \
+                             /sections",
+                        ));
+                    }
                 }
+                return Ok(study);
             }
-            return Ok(study);
         };
         if study.planes() < 2 {
             return Err(ApiError::invalid(
@@ -699,15 +710,21 @@ impl StudyRequest {
             None => Vec::new(),
         };
         let (blade, _) = spinmodes_model::torsion::Blade::from_physical(
-            b.length,
-            b.hub_radius,
-            orientation.pitch,
-            &rows,
-            tip,
-            &springs,
-            study.problem.root,
+            spinmodes_model::torsion::PhysicalBlade {
+                length: b.length,
+                hub_radius: b.hub_radius,
+                pitch: orientation.pitch,
+                sections: &rows,
+                tip,
+                springs: &springs,
+                root: study.problem.root,
+                fields,
+            },
         )
         .map_err(|e| ApiError::from_model(e, "/sections"))?;
+        blade
+            .check_speeds(&study.speed_ratios())
+            .map_err(|e| ApiError::from_model(e, "/beam"))?;
         Ok(Study {
             torsion: Some(std::sync::Arc::new(blade)),
             lag: None,

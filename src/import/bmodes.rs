@@ -169,6 +169,7 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
         BladeTipBody {
             lag_offset: 0.0 - tip("cm_loc")?,
             axial_offset: tip("cm_axial")?,
+            flap_offset: 0.0,
             inertia_xx: izz,
             inertia_yy: ixx,
             inertia_zz: iyy,
@@ -180,6 +181,7 @@ pub fn import(files: BModesFiles<'_>) -> Result<Imported, ImportError> {
         BladeTipBody {
             lag_offset: tip("cm_loc")?,
             axial_offset: tip("cm_axial")?,
+            flap_offset: 0.0,
             inertia_xx: izz,
             inertia_yy: iyy,
             inertia_zz: ixx,

@@ -138,7 +138,11 @@ fn column_reason(name: &str) -> &'static str {
 
 /// The `value  Name` lines of `text` outside `skip` (1-based lines) and not in `taken`, as
 /// not-modelled inputs.
-fn other_inputs(text: &str, taken: &[&str], skip: &std::ops::Range<usize>) -> Vec<NotModelled> {
+pub(crate) fn other_inputs(
+    text: &str,
+    taken: &[&str],
+    skip: &std::ops::Range<usize>,
+) -> Vec<NotModelled> {
     text.lines()
         .enumerate()
         .filter(|(i, _)| !skip.contains(&(i + 1)) && *i > 1)

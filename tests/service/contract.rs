@@ -890,6 +890,7 @@ async fn every_route_is_in_the_spec_and_answers_it() {
         "/v1/mode-shapes",
         "/v1/transient",
         "/v1/import/elastodyn",
+        "/v1/import/elastodyn-tower",
         "/v1/import/bmodes",
         "/v1/methods",
         "/healthz",

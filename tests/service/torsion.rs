@@ -7,7 +7,7 @@ use serde_json::{Value, json};
 use spinmodes_model::Discretization;
 use spinmodes_model::problem::Root;
 use spinmodes_model::torsion::system::TorsionSystem;
-use spinmodes_model::torsion::{Blade, PhysicalSection, PhysicalTipBody};
+use spinmodes_model::torsion::{Blade, Fields, PhysicalBlade, PhysicalSection, PhysicalTipBody};
 
 fn certtest(name: &str) -> Value {
     let path = format!("{}/examples/decks/certtest/", env!("CARGO_MANIFEST_DIR"));
@@ -44,16 +44,18 @@ fn library_blade(request: &Value) -> (Blade, f64) {
         lag_offset: f(body, "lag_offset"),
         axial_offset: f(body, "axial_offset"),
         inertia: ["xx", "yy", "zz", "xy", "yz", "zx"].map(|a| f(body, &format!("inertia_{a}"))),
+        ..Default::default()
     };
-    let (blade, scales) = Blade::from_physical(
-        f(beam, "length"),
-        f(beam, "hub_radius"),
-        f(beam, "pitch"),
-        &sections,
+    let (blade, scales) = Blade::from_physical(PhysicalBlade {
+        length: f(beam, "length"),
+        hub_radius: f(beam, "hub_radius"),
+        pitch: f(beam, "pitch"),
+        sections: &sections,
         tip,
-        &[],
-        Root::Clamped,
-    )
+        springs: &[],
+        root: Root::Clamped,
+        fields: Fields::All,
+    })
     .unwrap();
     (blade, scales.time)
 }
@@ -248,25 +250,8 @@ async fn the_torsion_columns_are_refused_where_they_do_not_apply() {
             Box::new(|r| r["methods"] = json!([{"method": "fem", "elements": 101}])),
             "/methods/0",
         ),
-        // Without the torsion columns, the tip body has nothing to join.
-        (
-            Box::new(|r| {
-                for row in r["sections"].as_array_mut().unwrap() {
-                    let row = row.as_object_mut().unwrap();
-                    for k in [
-                        "torsion_stiffness",
-                        "axial_stiffness",
-                        "flap_inertia",
-                        "edge_inertia",
-                        "cg_offset",
-                        "tension_centre_offset",
-                    ] {
-                        row.remove(k);
-                    }
-                }
-            }),
-            "/beam/tip_body",
-        ),
+        // (Without the torsion columns the tip body is still solved, the twist and the
+        // stretching held: `towers.rs`.)
     ];
     for (change, pointer) in cases {
         let mut request = base.clone();

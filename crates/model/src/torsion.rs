@@ -5,7 +5,7 @@
 //! tower-top) body with its offsets and inertia tensor, and lateral springs (a tower's tension
 //! wires). Everything here is dimensionless, against the root's mass per length `m_0`, the
 //! root's flap stiffness `EI_0` and the length `L` (time scale `T = sqrt(m_0 L⁴ / EI_0)`);
-//! [`Blade::from_physical`] makes it from SI values.
+//! [`Blade::from_physical`] makes it from SI values ([`PhysicalBlade`]).
 //!
 //! The matrices and the solve are in [`system`].
 
@@ -57,6 +57,9 @@ pub struct PhysicalTipBody {
     pub lag_offset: f64,
     /// Offset along the span, beyond the tip, m.
     pub axial_offset: f64,
+    /// Offset along `z` (the flap direction; a tower's fore-aft), m: at rest only (a tower's
+    /// top mass), [`system::TorsionSystem::modes`] refuses it at speed.
+    pub flap_offset: f64,
     /// `[J_xx, J_yy, J_zz, J_xy, J_yz, J_zx]`, kg·m².
     pub inertia: [f64; 6],
 }
@@ -108,8 +111,8 @@ pub struct Blade {
     pub hub: f64,
     /// `μ = m_tip / (m_0 L)`.
     pub tip_mass: f64,
-    /// Tip body offsets over `L`: `(d_y, a)`.
-    pub tip_offsets: (f64, f64),
+    /// Tip body offsets over `L`: `(d_y, a, d_z)`.
+    pub tip_offsets: (f64, f64, f64),
     /// Tip body inertia over `m_0 L³`, `[J_xx, J_yy, J_zz, J_xy, J_yz, J_zx]`.
     pub tip_inertia: [f64; 6],
     /// Springs: `(β, k L³ / EI_0)`.
@@ -119,6 +122,20 @@ pub struct Blade {
     /// Its time scale `T = sqrt(m_0 L⁴ / EI_0)`, s (a study of another `T` converts its speeds
     /// and eigenvalues by the ratio).
     pub time: f64,
+    /// Which fields move: all four, or the bending alone with `φ = u = 0`.
+    pub fields: Fields,
+}
+
+/// The fields a [`Blade`] moves in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fields {
+    /// Lag, flap, twist and stretching: the table gives the torsion and axial stiffnesses and
+    /// the inertias (BModes' thirteen columns).
+    All,
+    /// Lag and flap, the twist and the stretching held rigid (`φ = u = 0`): a table without
+    /// the torsion columns (an ElastoDyn tower, which has none), its tip body and springs still
+    /// acting. The torsion, axial, inertia and offset columns are not read.
+    Bending,
 }
 
 /// Saint-Venant's torsion constant of a homogeneous rectangle, `J = k_1 a c³` with `c ≤ a` its
@@ -179,6 +196,18 @@ pub fn graded_rectangle(
     [section(0.0), section(1.0)]
 }
 
+/// [`Blade::check_speeds`] of a tip body's `d_z`.
+pub(crate) fn check_flap_offset(d_z: f64, gammas: &[f64]) -> Result<(), ModelError> {
+    if d_z != 0.0 && gammas.iter().any(|&g| g != 0.0) {
+        return Err(ModelError::invalid(
+            "tip_body.flap_offset",
+            "a flapwise (fore-aft) offset of the tip body is modelled at rest only (a tower's \
+             top mass, docs/model.md §14): every speed must be zero",
+        ));
+    }
+    Ok(())
+}
+
 /// The SI scales of a [`Blade`]: `T`, and what turns its dimensionless answers back.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scales {
@@ -192,20 +221,44 @@ pub struct Scales {
     pub time: f64,
 }
 
+/// A blade or a tower in SI units, as [`Blade::from_physical`] takes it.
+#[derive(Debug, Clone, Copy)]
+pub struct PhysicalBlade<'a> {
+    /// m.
+    pub length: f64,
+    /// m.
+    pub hub_radius: f64,
+    /// Degrees, added to every station's twist.
+    pub pitch: f64,
+    /// The table, root to tip.
+    pub sections: &'a [PhysicalSection],
+    /// The tip (or top) body.
+    pub tip: PhysicalTipBody,
+    /// The lateral springs.
+    pub springs: &'a [PhysicalSpring],
+    /// The root's condition.
+    pub root: Root,
+    /// The fields that move.
+    pub fields: Fields,
+}
+
 impl Blade {
-    /// The blade of a table in SI units (`length` and `hub_radius` in m, `pitch` in degrees),
-    /// with its scales. Every column is checked: stations from 0 to 1 and increasing; mass,
-    /// stiffnesses and inertias positive (the inertias may be zero when the offsets are, but
-    /// the twist needs some inertia: their sum must be positive); offsets finite.
-    pub fn from_physical(
-        length: f64,
-        hub_radius: f64,
-        pitch: f64,
-        sections: &[PhysicalSection],
-        tip: PhysicalTipBody,
-        springs: &[PhysicalSpring],
-        root: Root,
-    ) -> Result<(Self, Scales), ModelError> {
+    /// The blade of a table in SI units, with its scales. Every column is checked: stations
+    /// from 0 to 1 and increasing; mass, stiffnesses and inertias positive (the inertias may be
+    /// zero when the offsets are, but the twist needs some inertia: their sum must be
+    /// positive); offsets finite. With [`Fields::Bending`] the torsion, axial, inertia and
+    /// offset columns are not read.
+    pub fn from_physical(blade: PhysicalBlade<'_>) -> Result<(Self, Scales), ModelError> {
+        let PhysicalBlade {
+            length,
+            hub_radius,
+            pitch,
+            sections,
+            tip,
+            springs,
+            root,
+            fields,
+        } = blade;
         if !(length.is_finite() && length > 0.0) {
             return Err(ModelError::invalid("length", "must be positive and finite"));
         }
@@ -236,6 +289,23 @@ impl Blade {
         let root_section = sections[0];
         let (m0, ei0) = (root_section.mass_per_length, root_section.flap_stiffness);
         type Pick = fn(&PhysicalSection) -> f64;
+        let all = fields == Fields::All;
+        // The columns Fields::Bending does not read, taken as zero.
+        let bending_only = |s: &PhysicalSection| PhysicalSection {
+            torsion_stiffness: 0.0,
+            axial_stiffness: 0.0,
+            flap_inertia: 0.0,
+            edge_inertia: 0.0,
+            cg_offset: 0.0,
+            tension_offset: 0.0,
+            ..*s
+        };
+        let read: Vec<PhysicalSection> = if all {
+            sections.to_vec()
+        } else {
+            sections.iter().map(bending_only).collect()
+        };
+        let sections = &read[..];
         let positive: [(&'static str, Pick); 5] = [
             ("mass_per_length", |s| s.mass_per_length),
             ("flap_stiffness", |s| s.flap_stiffness),
@@ -243,7 +313,7 @@ impl Blade {
             ("torsion_stiffness", |s| s.torsion_stiffness),
             ("axial_stiffness", |s| s.axial_stiffness),
         ];
-        for (field, pick) in positive {
+        for (field, pick) in positive.into_iter().take(if all { 5 } else { 3 }) {
             if sections
                 .iter()
                 .any(|s| !(pick(s).is_finite() && pick(s) > 0.0))
@@ -265,9 +335,10 @@ impl Blade {
                 ));
             }
         }
-        if sections
-            .iter()
-            .any(|s| s.flap_inertia + s.edge_inertia <= 0.0)
+        if all
+            && sections
+                .iter()
+                .any(|s| s.flap_inertia + s.edge_inertia <= 0.0)
         {
             return Err(ModelError::invalid(
                 "edge_inertia",
@@ -300,6 +371,9 @@ impl Blade {
             col(&|s| s.twist + pitch),
         ];
         for (field, k) in [("torsion_stiffness", 3), ("axial_stiffness", 4)] {
+            if !all {
+                break;
+            }
             let ratio = crate::profile::section_ratio(&columns[k]);
             if ratio > crate::profile::MAX_SECTION_RATIO {
                 return Err(ModelError::invalid(
@@ -324,7 +398,9 @@ impl Blade {
                 "must be non-negative and finite",
             ));
         }
-        if !(tip.lag_offset.is_finite() && tip.axial_offset.is_finite())
+        if !(tip.lag_offset.is_finite()
+            && tip.axial_offset.is_finite()
+            && tip.flap_offset.is_finite())
             || tip.inertia.iter().any(|j| !j.is_finite())
         {
             return Err(ModelError::invalid(
@@ -365,11 +441,16 @@ impl Blade {
                 columns,
                 hub: hub_radius / length,
                 tip_mass: tip.mass / (m0 * length),
-                tip_offsets: (tip.lag_offset / length, tip.axial_offset / length),
+                tip_offsets: (
+                    tip.lag_offset / length,
+                    tip.axial_offset / length,
+                    tip.flap_offset / length,
+                ),
                 tip_inertia: tip.inertia.map(|j| j / (m0 * length.powi(3))),
                 springs: springs_out,
                 root,
                 time: scales.time,
+                fields,
             },
             scales,
         ))
@@ -416,6 +497,13 @@ impl Blade {
         c
     }
 
+    /// Whether the blade can be solved at the speed ratios `γ`: the tip body's flapwise offset
+    /// `d_z` is modelled at rest only (a tower's top mass; at speed its centrifugal terms are
+    /// not in §14).
+    pub fn check_speeds(&self, gammas: &[f64]) -> Result<(), ModelError> {
+        check_flap_offset(self.tip_offsets.2, gammas)
+    }
+
     /// Whether any section or the tip body is off the elastic axis (a c.g., tension-centre or
     /// tip offset, or a product of inertia of the tip body).
     pub fn has_offsets(&self) -> bool {
@@ -423,7 +511,7 @@ impl Blade {
             .iter()
             .chain(&self.columns[8])
             .any(|&x| x != 0.0)
-            || self.tip_offsets != (0.0, 0.0)
+            || self.tip_offsets != (0.0, 0.0, 0.0)
             || self.tip_inertia[3..].iter().any(|&x| x != 0.0)
     }
 }

@@ -60,6 +60,8 @@ pub struct TipBodyInput {
     pub lag_offset: Given<f64>,
     /// Centre of mass's offset beyond the tip along the span, m.
     pub axial_offset: Given<f64>,
+    /// Centre of mass's offset along `z` (flap, a tower's fore-aft), m: at rest only.
+    pub flap_offset: Given<f64>,
     /// Moments and products of inertia about the centre of mass, kg·m²: `J_xx` (twist).
     pub inertia_xx: Given<f64>,
     /// `J_yy` (about the lag axis: the flap rotation).
@@ -101,6 +103,7 @@ impl TipBodyInput {
             mass,
             lag_offset: get("lag_offset", *b.lag_offset)?,
             axial_offset: get("axial_offset", *b.axial_offset)?,
+            flap_offset: get("flap_offset", *b.flap_offset)?,
             inertia: [
                 moment("inertia_xx", *b.inertia_xx)?,
                 moment("inertia_yy", *b.inertia_yy)?,

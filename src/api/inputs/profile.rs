@@ -89,7 +89,8 @@ pub fn torsion_rows(
             let v = v.ok_or_else(|| {
                 ApiError::invalid(
                     at(field),
-                    "is required in every row where any row gives the torsion columns                      (docs/model.md §14)",
+                    "is required in every row where any row gives the torsion columns \
+                    (docs/model.md §14)",
                 )
             })?;
             if zero_ok {
@@ -120,11 +121,43 @@ pub fn torsion_rows(
         if rows[i].flap_inertia + rows[i].edge_inertia <= 0.0 {
             return Err(ApiError::invalid(
                 at("edge_inertia"),
-                "flap_inertia + edge_inertia (the polar mass moment of inertia) must be                  positive: the twist has no inertia otherwise",
+                "flap_inertia + edge_inertia (the polar mass moment of inertia) must be \
+                    positive: the twist has no inertia otherwise",
             ));
         }
     }
     Ok(Some(rows))
+}
+
+/// The rows of a physical table without the §14 columns, for the model with twist and
+/// stretching held rigid ([`spinmodes_model::torsion::Fields::Bending`]: a tip body or springs
+/// on an ElastoDyn tower's table): stations, twist, masses and both bending stiffnesses.
+pub fn bending_rows(
+    sections: &[SectionInput],
+) -> Result<Vec<spinmodes_model::torsion::PhysicalSection>, ApiError> {
+    sections
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let required = |field: &str, v: Option<f64>| -> Result<f64, ApiError> {
+                v.ok_or_else(|| {
+                    ApiError::invalid(
+                        format!("/sections/{i}/{field}"),
+                        "is required with beam.tip_body or beam.springs (both planes of a \
+                         physical table, docs/model.md §14)",
+                    )
+                })
+            };
+            Ok(spinmodes_model::torsion::PhysicalSection {
+                station: required("station", *s.station)?,
+                twist: s.twist.unwrap_or(0.0),
+                mass_per_length: required("mass_per_length", *s.mass_per_length)?,
+                flap_stiffness: required("flap_stiffness", *s.flap_stiffness)?,
+                edge_stiffness: required("edge_stiffness", *s.edge_stiffness)?,
+                ..Default::default()
+            })
+        })
+        .collect()
 }
 
 /// One station of a dimensionless table (values relative to the root's).
@@ -375,7 +408,8 @@ pub fn relative_table(
         if split && s.stiffness.is_some() {
             return Err(ApiError::invalid(
                 field("stiffness"),
-                "give stiffness (both planes alike) or flap_stiffness and edge_stiffness,                  not both kinds in one table",
+                "give stiffness (both planes alike) or flap_stiffness and edge_stiffness, \
+                    not both kinds in one table",
             ));
         }
         columns.0.push(station);

@@ -108,6 +108,11 @@ pub struct TorsionSystem {
     mass_factor: Mat<f64>,
     elastic: Mat<f64>,
     centrifugal: Mat<f64>,
+    /// `2 n_b + 2 n_a`: the coefficients' length (the solve's own is `2 n_b` when the twist
+    /// and the stretching are held, [`crate::torsion::Fields::Bending`]).
+    full_dofs: usize,
+    /// The tip body's `d_z`, which is modelled at rest only.
+    flap_offset: f64,
     /// A hinged root without springs: at rest its two rigid rotations are exact modes.
     rigid_at_rest: bool,
     /// ... and spinning too, when there is no hub and no offset anywhere (`docs/model.md`
@@ -213,11 +218,11 @@ impl TorsionSystem {
             both(&mut mass, -mg * sin, (rv, bv), (rp, av));
             both(&mut mass, mg * cos, (rw, bv), (rp, av));
         }
-        // The tip body: its centre of mass moves by (u − d_y v', v + a v', w + a w' + d_y φ),
-        // it turns by (φ, −w', v').
+        // The tip body: its centre of mass moves by
+        // (u − d_y v' − d_z w', v + a v' − d_z φ, w + a w' + d_y φ), it turns by (φ, −w', v').
         bending.evaluate(1.0, &mut b);
         axial.evaluate(1.0, &mut a);
-        let (dy, ax) = blade.tip_offsets;
+        let (dy, ax, dz) = blade.tip_offsets;
         let mu = blade.tip_mass;
         // A row `(global DOF, coefficient)` of one field's shape values.
         let field = |map: &dyn Fn(usize) -> usize, dofs: &[usize], vals: &[f64], f: f64| -> Row {
@@ -235,9 +240,14 @@ impl TorsionSystem {
         let tx = [
             field(&u, &a.dofs, &a.value, 1.0),
             field(&v, &b.dofs, &b.slope, -dy),
+            field(&w, &b.dofs, &b.slope, -dz),
         ]
         .concat();
-        let ty = field(&v, &b.dofs, &moved, 1.0);
+        let ty = [
+            field(&v, &b.dofs, &moved, 1.0),
+            field(&phi, &a.dofs, &a.value, -dz),
+        ]
+        .concat();
         let tz = [
             field(&w, &b.dofs, &moved, 1.0),
             field(&phi, &a.dofs, &a.value, dy),
@@ -276,6 +286,16 @@ impl TorsionSystem {
                 }
             }
         }
+        // Fields::Bending: the twist and the stretching held at zero, their rows and columns
+        // dropped.
+        let locked = blade.fields == crate::torsion::Fields::Bending;
+        if locked {
+            let keep = 2 * nb;
+            let cut = |m: &Mat<f64>| m.submatrix(0, 0, keep, keep).to_owned();
+            mass = cut(&mass);
+            elastic = cut(&elastic);
+            centrifugal = cut(&centrifugal);
+        }
         // `M = L Lᵀ`, once: the mass does not depend on the speed.
         let mass_factor = mass
             .llt(Side::Lower)
@@ -291,6 +311,8 @@ impl TorsionSystem {
             mass_factor,
             elastic,
             centrifugal,
+            full_dofs: n,
+            flap_offset: dz,
             rigid_at_rest: blade.root == crate::problem::Root::Pinned && blade.springs.is_empty(),
             rigid_spinning: blade.root == crate::problem::Root::Pinned
                 && blade.springs.is_empty()
@@ -299,7 +321,7 @@ impl TorsionSystem {
         })
     }
 
-    /// The number of generalised coordinates.
+    /// The number of generalised coordinates solved for.
     pub fn dofs(&self) -> usize {
         self.mass.nrows()
     }
@@ -324,6 +346,7 @@ impl TorsionSystem {
         if !gamma.is_finite() {
             return Err(ModelError::invalid("angular_speed", "must be finite"));
         }
+        crate::torsion::check_flap_offset(self.flap_offset, &[gamma])?;
         crate::work::charge(modes_cost(n))?;
         let stiffness = self.stiffness(gamma);
         let lower = &self.mass_factor;
@@ -393,7 +416,10 @@ impl TorsionSystem {
 
     fn mode(&self, eigenvalue: f64, q: Vec<f64>, lower: &Mat<f64>) -> TorsionMode {
         let (nb, na) = (self.bending_dofs, self.axial_dofs);
+        let n = q.len();
+        // Fields held rigid have no rows: their energy is zero.
         let block = |dofs: Vec<usize>| -> f64 {
+            let dofs: Vec<usize> = dofs.into_iter().filter(|&i| i < n).collect();
             dofs.iter()
                 .map(|&i| {
                     dofs.iter()
@@ -409,21 +435,23 @@ impl TorsionSystem {
             block((0..na).map(|d| 2 * nb + d).collect()),
         ];
         let total: f64 = energies.iter().sum();
+        // (An empty block sums to −0.0: a held field's share is a plain 0.)
         let shares = energies.map(|e| {
-            if total > 0.0 {
-                (e / total).clamp(0.0, 1.0)
+            if total > 0.0 && e > 0.0 {
+                (e / total).min(1.0)
             } else {
                 0.0
             }
         });
-        let n = q.len();
         let y: Vec<f64> = (0..n)
             .map(|i| (i..n).map(|j| lower[(j, i)] * q[j]).sum())
             .collect();
+        let mut coefficients = q;
+        coefficients.resize(self.full_dofs, 0.0);
         TorsionMode {
             eigenvalue,
             shares,
-            coefficients: q,
+            coefficients,
             vector: ModeVector::real(0, y),
         }
     }

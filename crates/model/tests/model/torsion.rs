@@ -12,7 +12,7 @@
 use spinmodes_model::Discretization;
 use spinmodes_model::problem::Root;
 use spinmodes_model::torsion::system::TorsionSystem;
-use spinmodes_model::torsion::{Blade, PhysicalSection, PhysicalTipBody};
+use spinmodes_model::torsion::{Blade, Fields, PhysicalBlade, PhysicalSection, PhysicalTipBody};
 
 /// The test's table: per station `[β, θ°, m, e_f, e_e, g, a, k_f², k_e², ε_g, ε_t]`.
 type Table = Vec<[f64; 11]>;
@@ -171,9 +171,18 @@ fn library(table: &Table, g: Groups) -> Blade {
         mass: g.tip,
         ..Default::default()
     };
-    Blade::from_physical(1.0, g.hub, 0.0, &sections, tip, &[], Root::Clamped)
-        .unwrap()
-        .0
+    Blade::from_physical(PhysicalBlade {
+        length: 1.0,
+        hub_radius: g.hub,
+        pitch: 0.0,
+        sections: &sections,
+        tip,
+        springs: &[],
+        root: Root::Clamped,
+        fields: Fields::All,
+    })
+    .unwrap()
+    .0
 }
 
 /// A uniform blade with offsets and a linear twist, and a three-station blade whose every
@@ -286,14 +295,23 @@ fn an_answer_does_not_depend_on_the_units() {
             lag_offset: s * 0.01,
             axial_offset: s * 0.02,
             inertia: [1e-4, 2e-4, 3e-4, 1e-5, 0.0, -2e-5].map(|j| p * s.powi(3) * j),
+            ..Default::default()
         };
         let springs = [spinmodes_model::torsion::PhysicalSpring {
             station: 0.5,
             stiffness: q / s.powi(3) * 20.0,
         }];
-        let (blade, scales) =
-            Blade::from_physical(s, s * 0.05, 5.0, &sections, tip, &springs, Root::Clamped)
-                .unwrap();
+        let (blade, scales) = Blade::from_physical(PhysicalBlade {
+            length: s,
+            hub_radius: s * 0.05,
+            pitch: 5.0,
+            sections: &sections,
+            tip,
+            springs: &springs,
+            root: Root::Clamped,
+            fields: Fields::All,
+        })
+        .unwrap();
         (
             TorsionSystem::assemble(&Discretization::Fem { elements: 20 }, &blade).unwrap(),
             scales,
@@ -338,15 +356,16 @@ fn the_graded_rectangle_twists_as_saint_venant_says() {
     let metal = GradedMaterial::new(PAPER_METAL, PAPER_METAL, 1.0).unwrap();
     let nu = 0.3;
     let rows = graded_rectangle(&metal, &beam, [nu, nu], BendingAxis::MidPlane);
-    let (blade, scales) = Blade::from_physical(
-        5.0,
-        0.0,
-        0.0,
-        &rows,
-        PhysicalTipBody::default(),
-        &[],
-        Root::Clamped,
-    )
+    let (blade, scales) = Blade::from_physical(PhysicalBlade {
+        length: 5.0,
+        hub_radius: 0.0,
+        pitch: 0.0,
+        sections: &rows,
+        tip: PhysicalTipBody::default(),
+        springs: &[],
+        root: Root::Clamped,
+        fields: Fields::All,
+    })
     .unwrap();
     let system = TorsionSystem::assemble(&Discretization::Fem { elements: 100 }, &blade).unwrap();
     let (e, rho, b, h): (f64, f64, f64, f64) = (7.0e10, 2707.0, 0.4, 0.4);
@@ -401,4 +420,129 @@ fn the_graded_rectangle_twists_as_saint_venant_says() {
         "{} against {want}",
         row.torsion_stiffness
     );
+}
+
+/// The closed-form frequency equation of a uniform cantilever (`EI w'''' = λ m w`, unit length)
+/// carrying a rigid body at its tip: mass `μ` at `a` beyond the tip (and `d` across it, the
+/// plane's own offset), rotary inertia `J` about its centre. With the tip's translation
+/// `W = w + a w'` and its rotation `w'`, the free end's conditions are
+/// `EI w''' + λ μ W = 0` and `−EI w'' + λ (μ a W + (J + μ d²) w') = 0`; `w = A(cosh βx −
+/// cos βx) + B(sinh βx − sin βx)` (`β⁴ = λ / EI`) makes them a 2×2 determinant in `λ`.
+fn tip_body_determinant(lambda: f64, ei: f64, mu: f64, a: f64, d: f64, j: f64) -> f64 {
+    let beta = (lambda / ei).powf(0.25);
+    let (ch, sh, c, s) = (beta.cosh(), beta.sinh(), beta.cos(), beta.sin());
+    // Columns A, B: [w, w', w'', w'''] at x = 1.
+    let col = [
+        [
+            ch - c,
+            beta * (sh + s),
+            beta * beta * (ch + c),
+            beta.powi(3) * (sh - s),
+        ],
+        [
+            sh - s,
+            beta * (ch - c),
+            beta * beta * (sh + s),
+            beta.powi(3) * (ch + c),
+        ],
+    ];
+    let rows: Vec<Vec<f64>> = (0..2)
+        .map(|r| {
+            col.iter()
+                .map(|y| {
+                    let big_w = y[0] + a * y[1];
+                    if r == 0 {
+                        ei * y[3] + lambda * mu * big_w
+                    } else {
+                        -ei * y[2] + lambda * (mu * a * big_w + (j + mu * d * d) * y[1])
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    rows[0][0] * rows[1][1] - rows[0][1] * rows[1][0]
+}
+
+/// `Fields::Bending` (an ElastoDyn tower: no torsion columns) with a tip body: both planes of
+/// a uniform cantilever against the closed-form frequency equation, the body's fore-aft offset
+/// `d_z` acting in the flap plane only, the lowest three of each plane on FEM 100 and PIM 101
+/// within 1e-7; no twist or axial share in any mode; and the offset refused at speed.
+///
+/// The mesh is the one where both error sources are small. The dense solve through the
+/// stiffness's factor has a round-off floor of about `ε κ(K)`, which grows as the fourth
+/// power of the mesh: with this heavy body (`μ = 0.8`) the first mode is within 2e-10 on
+/// FEM 50, 2e-8 on FEM 100 and 3e-7 on FEM 200 (§11's path reaches 1e-12 on FEM 400).
+#[test]
+fn a_bending_only_tower_with_its_top_body_meets_the_closed_form() {
+    let (edge, mu, a, dz, jyy, jzz) = (2.0, 0.8, 0.05, 0.03, 0.01, 0.004);
+    let row = |station: f64| PhysicalSection {
+        station,
+        mass_per_length: 1.0,
+        flap_stiffness: 1.0,
+        edge_stiffness: edge,
+        ..Default::default()
+    };
+    let tip = PhysicalTipBody {
+        mass: mu,
+        axial_offset: a,
+        flap_offset: dz,
+        inertia: [0.002, jyy, jzz, 0.0, 0.0, 0.001],
+        ..Default::default()
+    };
+    let (blade, _) = Blade::from_physical(PhysicalBlade {
+        length: 1.0,
+        hub_radius: 0.0,
+        pitch: 0.0,
+        sections: &[row(0.0), row(1.0)],
+        tip,
+        springs: &[],
+        root: Root::Clamped,
+        fields: Fields::Bending,
+    })
+    .unwrap();
+    let roots = |ei: f64, d: f64, j: f64| {
+        crate::common::scan_roots(
+            |l| tip_body_determinant(l, ei, mu, a, d, j),
+            0.05,
+            |x| x * 1.002 + 0.0005,
+            60,
+            3,
+        )
+    };
+    let flap: Vec<f64> = roots(1.0, dz, jyy);
+    let lag: Vec<f64> = roots(edge, 0.0, jzz);
+    for d in [crate::common::fem(100), crate::common::pim(101)] {
+        let system = TorsionSystem::assemble(&d, &blade).unwrap();
+        let modes = system.modes(0.0, 6).unwrap();
+        for m in &modes {
+            assert_eq!((m.shares[2], m.shares[3]), (0.0, 0.0), "{d:?}: {m:?}");
+        }
+        let mut got_flap: Vec<f64> = modes
+            .iter()
+            .filter(|m| m.family() == 1)
+            .map(|m| m.eigenvalue)
+            .collect();
+        let mut got_lag: Vec<f64> = modes
+            .iter()
+            .filter(|m| m.family() == 0)
+            .map(|m| m.eigenvalue)
+            .collect();
+        got_flap.truncate(3);
+        got_lag.truncate(3);
+        for (got, want) in [(&got_flap, &flap), (&got_lag, &lag)] {
+            assert_eq!(got.len(), 3, "{d:?}: {modes:?}");
+            for (g, w) in got.iter().zip(want.iter()) {
+                assert!(
+                    crate::common::relative(*g, *w) < 1e-7,
+                    "{d:?}: λ {g} against {w}"
+                );
+            }
+        }
+        assert!(
+            system.modes(0.5, 2).is_err(),
+            "the fore-aft offset at speed"
+        );
+    }
+    assert!(blade.check_speeds(&[0.0, 0.0]).is_ok());
+    assert!(blade.check_speeds(&[0.0, 1.0]).is_err());
 }

@@ -23,6 +23,18 @@ pub struct ElastoDynImport {
     pub hub_radius: Given<f64>,
 }
 
+/// The body of `/v1/import/elastodyn-tower`.
+#[derive(Debug, Default, Clone, Deserialize)]
+#[serde(remote = "Self", deny_unknown_fields, default)]
+pub struct ElastoDynTowerImport {
+    /// The ElastoDyn tower file's text (required).
+    pub tower_file: Given<String>,
+    /// The main ElastoDyn file's text (required): the tower's height and the RNA.
+    pub main_file: Given<String>,
+    /// The blade file's text (required): the blades' mass in the RNA.
+    pub blade_file: Given<String>,
+}
+
 /// The body of `/v1/import/bmodes`.
 #[derive(Debug, Default, Clone, Deserialize)]
 #[serde(remote = "Self", deny_unknown_fields, default)]
@@ -33,10 +45,11 @@ pub struct BModesImport {
     pub section_properties_file: Given<String>,
 }
 
-objects_only!(ElastoDynImport, BModesImport);
+objects_only!(ElastoDynImport, ElastoDynTowerImport, BModesImport);
 
 impl crate::api::json_body::EndpointFields for ElastoDynImport {}
 impl crate::api::json_body::EndpointFields for BModesImport {}
+impl crate::api::json_body::EndpointFields for ElastoDynTowerImport {}
 
 fn required<'a>(field: &str, value: &'a Option<String>) -> Result<&'a str, ApiError> {
     value
@@ -70,6 +83,18 @@ impl ElastoDynImport {
             main_file: self.main_file.as_deref(),
             tip_radius: *self.tip_radius,
             hub_radius: *self.hub_radius,
+        })
+        .map_err(file_error)
+    }
+}
+
+impl ElastoDynTowerImport {
+    /// Reads the files.
+    pub fn import(&self) -> Result<Imported, ApiError> {
+        crate::import::elastodyn_tower::import(crate::import::elastodyn_tower::TowerFiles {
+            tower_file: required("tower_file", &self.tower_file)?,
+            main_file: required("main_file", &self.main_file)?,
+            blade_file: required("blade_file", &self.blade_file)?,
         })
         .map_err(file_error)
     }
