@@ -1273,9 +1273,11 @@ components:
           type: boolean
           default: false
           description: |
-            Per mode, OpenFAST ElastoDyn's blade mode-shape polynomial: the coefficients C_2 … C_6
+            Per mode, OpenFAST ElastoDyn's mode-shape polynomial: the coefficients C_2 … C_6
             of φ(β) = Σ C_i β^i with Σ C_i = 1, least squares on the unit-tip shape at the
-            stations (at least 5), and the fit's RMS residual.
+            stations (at least 5), and the fit's RMS residual. For a blade flap 1, flap 2 and
+            lag 1 are BldFl1Sh, BldFl2Sh and BldEdgSh; for a tower (/v1/import/elastodyn-tower)
+            flap k is TwFAMkSh (fore-aft) and lag k TwSSMkSh (side-side).
         speed_range:
           $ref: '#/components/schemas/Range'
         angular_speed_range:

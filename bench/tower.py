@@ -26,6 +26,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 import urllib.request
 import warnings
 
@@ -171,9 +172,19 @@ def main():
             print(f"   {name}: file RMS {block.file_rms:.4f}, pyBmodes' own fit {block.pybmodes_rms:.4f}"
                   f"  {block.verdict}")
 
-    # 3. Frequencies.
-    same_modal, same = pybmodes_tower(folder, body)
+    # 3. Frequencies (and the time each takes, best of three).
+    def best(f):
+        times = []
+        for _ in range(3):
+            start = time.perf_counter()
+            out = f()
+            times.append(time.perf_counter() - start)
+        return out, min(times)
+
+    (same_modal, same), t_pybmodes = best(lambda: pybmodes_tower(folder, body))
     own_modal, own = pybmodes_tower(folder)
+    _, t_100 = best(lambda: solved(url, imported(url, folder)["request"]))
+    _, t_50 = best(lambda: solved(url, imported(url, folder)["request"], elements=50))
     print("\n3. Hz: spinmodes FEM 50 and FEM 100; pyBmodes 400 nodes with spinmodes' RNA and with"
           " its own")
     _, coarse = solved(url, first["request"], elements=50)
@@ -192,6 +203,9 @@ def main():
         worst = max(worst, abs(b / c - 1))
         print(f"   {label:7s} {a:11.6f} {b:11.6f} {c:16.6f} {b / c - 1:+14.1e} {d:18.6f}")
     print(f"   worst FEM 100 against pyBmodes (same RNA): {worst:.1e}")
+    print(f"   time, import + solve + polynomials through the server: FEM 50 {t_50 * 1e3:.1f} ms,"
+          f" FEM 100 {t_100 * 1e3:.1f} ms; pyBmodes 400 nodes (read, solve, fit) "
+          f"{t_pybmodes * 1e3:.0f} ms")
 
     # 4. Every coefficient set against spinmodes' shape.
     print("\n4. RMS of each polynomial less spinmodes' mode shape (unit tip), and its C2..C6:")
