@@ -113,6 +113,9 @@ pub struct TorsionSystem {
     full_dofs: usize,
     /// The tip body's `d_z`, which is modelled at rest only.
     flap_offset: f64,
+    /// `K_0 = Σ c r rᵀ`: the elastic energy's rows (strain combinations at the integration
+    /// points, the springs), for the eigenvalues' Rayleigh quotients.
+    energy: Vec<(f64, Row)>,
     /// A hinged root without springs: at rest its two rigid rotations are exact modes.
     rigid_at_rest: bool,
     /// ... and spinning too, when there is no hub and no offset anywhere (`docs/model.md`
@@ -163,6 +166,8 @@ impl TorsionSystem {
             add(m, f, y, x);
         }
         let mut rows = [(); 4].map(|_| Vec::<usize>::new());
+        // The elastic energy `½ Σ c (r·q)²`: its rows, kept for the Rayleigh quotients.
+        let mut energy: Vec<(f64, Row)> = Vec::new();
         for p in &points {
             let beta = p.beta;
             bending.evaluate(beta, &mut b);
@@ -184,17 +189,37 @@ impl TorsionSystem {
             let (rv, rw, ru, rp) = (&rows[0][..], &rows[1][..], &rows[2][..], &rows[3][..]);
             let (bv, bs, bc) = (&b.value[..], &b.slope[..], &b.curvature[..]);
             let (av, as_) = (&a.value[..], &a.slope[..]);
-            // Bending, D of §11.
-            add(&mut elastic, wt * dvv, (rv, bc), (rv, bc));
-            both(&mut elastic, wt * dvw, (rv, bc), (rw, bc));
-            add(&mut elastic, wt * dww, (rw, bc), (rw, bc));
-            // Stretching and its coupling through the tension centre: ½a(u'² − 2ε_t κ_c u').
-            add(&mut elastic, wt * s.axial, (ru, as_), (ru, as_));
-            let at = -wt * s.axial * s.tension;
-            both(&mut elastic, at * cos, (ru, as_), (rv, bc));
-            both(&mut elastic, at * sin, (ru, as_), (rw, bc));
-            // Twist: ½ g φ'².
-            add(&mut elastic, wt * s.torsion, (rp, as_), (rp, as_));
+            // The elastic energy as signed squares of strain combinations: bending (D of §11),
+            // stretching and its coupling through the tension centre, ½a(u'² − 2ε_t κ_c u'),
+            // as `[u', v'', w''] A [u', v'', w'']ᵀ`, and the twist, ½ g φ'².
+            let at = -s.axial * s.tension;
+            let constitutive = [
+                [s.axial, at * cos, at * sin],
+                [at * cos, dvv, dvw],
+                [at * sin, dvw, dww],
+            ];
+            let strains: [Row; 3] = [
+                ru.iter().copied().zip(as_.iter().copied()).collect(),
+                rv.iter().copied().zip(bc.iter().copied()).collect(),
+                rw.iter().copied().zip(bc.iter().copied()).collect(),
+            ];
+            let (values, vectors) = symmetric3(constitutive);
+            for (value, vector) in values.iter().zip(vectors) {
+                if *value != 0.0 {
+                    let row = strains
+                        .iter()
+                        .zip(vector)
+                        .flat_map(|(strain, e)| strain.iter().map(move |&(i, x)| (i, e * x)))
+                        .collect();
+                    energy.push((wt * value, row));
+                }
+            }
+            if s.torsion != 0.0 {
+                energy.push((
+                    wt * s.torsion,
+                    rp.iter().copied().zip(as_.iter().copied()).collect(),
+                ));
+            }
             // Rotation: tension, the lag softening, the propeller moment, the c.g. couplings.
             add(&mut centrifugal, wt * tension, (rv, bs), (rv, bs));
             add(&mut centrifugal, wt * tension, (rw, bs), (rw, bs));
@@ -279,18 +304,21 @@ impl TorsionSystem {
         for &(station, k) in &blade.springs {
             bending.evaluate(station, &mut b);
             for map in [v, w] {
-                for (&i, &x) in b.dofs.iter().zip(&b.value) {
-                    for (&j, &y) in b.dofs.iter().zip(&b.value) {
-                        elastic[(map(i), map(j))] += k * x * y;
-                    }
-                }
+                energy.push((k, field(&map, &b.dofs, &b.value, 1.0)));
             }
+        }
+        // K_0 = Σ c r rᵀ over the energy's rows.
+        for (c, row) in &energy {
+            outer(&mut elastic, *c, row, row);
         }
         // Fields::Bending: the twist and the stretching held at zero, their rows and columns
         // dropped.
         let locked = blade.fields == crate::torsion::Fields::Bending;
         if locked {
             let keep = 2 * nb;
+            for (_, row) in &mut energy {
+                row.retain(|&(i, _)| i < keep);
+            }
             let cut = |m: &Mat<f64>| m.submatrix(0, 0, keep, keep).to_owned();
             mass = cut(&mass);
             elastic = cut(&elastic);
@@ -313,6 +341,7 @@ impl TorsionSystem {
             centrifugal,
             full_dofs: n,
             flap_offset: dz,
+            energy,
             rigid_at_rest: blade.root == crate::problem::Root::Pinned && blade.springs.is_empty(),
             rigid_spinning: blade.root == crate::problem::Root::Pinned
                 && blade.springs.is_empty()
@@ -356,7 +385,7 @@ impl TorsionSystem {
         let found = [0.0, 1.0, 16.0, 256.0, 4096.0]
             .iter()
             .find_map(|&shift| inverted(&self.mass, &stiffness, k, shift));
-        let (mut values, coefficients) = match found {
+        let (values, coefficients) = match found {
             Some(found) => found?,
             None => {
                 let a = congruence(lower, &stiffness);
@@ -379,6 +408,30 @@ impl TorsionSystem {
                 "a non-finite eigenvalue (the section's groups are out of range)".into(),
             ));
         }
+        // Each eigenvalue as its vector's Rayleigh quotient, the elastic part summed from the
+        // energy's rows: the factor's round-off (about ε κ(K), growing as the fourth power of
+        // the mesh) leaves the vector accurate to first order and so the quotient to second.
+        let g2 = gamma * gamma;
+        let mut pairs: Vec<(f64, Vec<f64>)> = coefficients
+            .into_iter()
+            .map(|q| {
+                let elastic: f64 = self
+                    .energy
+                    .iter()
+                    .map(|(c, row)| c * row.iter().map(|&(i, x)| x * q[i]).sum::<f64>().powi(2))
+                    .sum();
+                let quadratic = |m: &Mat<f64>| -> f64 {
+                    (0..n)
+                        .map(|i| q[i] * (0..n).map(|j| m[(i, j)] * q[j]).sum::<f64>())
+                        .sum()
+                };
+                let rayleigh =
+                    (elastic + g2 * quadratic(&self.centrifugal)) / quadratic(&self.mass);
+                (rayleigh, q)
+            })
+            .collect();
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (mut values, coefficients): (Vec<f64>, Vec<Vec<f64>>) = pairs.into_iter().unzip();
         // A hinge's rigid rotations are exact modes (`docs/model.md` §13): at rest `λ = 0`
         // twice; spinning without hub or offsets, the lag one at 0 and the flap one at `γ²`.
         // The solve returns them with round-off; each is taken for its exact value where the
@@ -512,4 +565,44 @@ fn inverted(
         })
         .unzip();
     Some(Ok((values, vectors)))
+}
+
+/// Eigenvalues and unit eigenvectors of a symmetric 3×3 matrix by cyclic Jacobi rotations
+/// (to round-off): `a = Σ λ_k e_k e_kᵀ`.
+fn symmetric3(mut a: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
+    let mut e = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for _ in 0..32 {
+        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
+        let size = a[0][0].abs() + a[1][1].abs() + a[2][2].abs();
+        if off <= f64::EPSILON * 1e-3 * size || off == 0.0 {
+            break;
+        }
+        for (p, r) in [(0, 1), (0, 2), (1, 2)] {
+            if a[p][r] == 0.0 {
+                continue;
+            }
+            let theta = (a[r][r] - a[p][p]) / (2.0 * a[p][r]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let t = if theta == 0.0 { 1.0 } else { t };
+            let (c, s) = (1.0 / (t * t + 1.0).sqrt(), t / (t * t + 1.0).sqrt());
+            // a ← Jᵀ a J with J the rotation in the (p, r) plane.
+            for k in 0..3 {
+                let (akp, akr) = (a[k][p], a[k][r]);
+                a[k][p] = c * akp - s * akr;
+                a[k][r] = s * akp + c * akr;
+            }
+            for k in 0..3 {
+                let (apk, ark) = (a[p][k], a[r][k]);
+                a[p][k] = c * apk - s * ark;
+                a[r][k] = s * apk + c * ark;
+            }
+            for row in &mut e {
+                let (ep, er) = (row[p], row[r]);
+                row[p] = c * ep - s * er;
+                row[r] = s * ep + c * er;
+            }
+        }
+    }
+    let vectors = [0, 1, 2].map(|k| [e[0][k], e[1][k], e[2][k]]);
+    ([a[0][0], a[1][1], a[2][2]], vectors)
 }

@@ -223,14 +223,16 @@ fn fem_and_pim_agree_with_the_strong_form_of_section_14() {
         let exact = strong_form(&table, g, k);
         let blade = library(&table, g);
         for (method, bar) in [
-            (Discretization::Fem { elements: 200 }, 2e-7),
+            // The bar is 2e-7; measured, 1.3e-9 for both (the eigenvalues are their
+            // vectors' Rayleigh quotients: before, round-off held them at 2.6e-8 and 4.1e-8).
+            (Discretization::Fem { elements: 200 }, 5e-9),
             (
                 Discretization::Pim {
                     nodes: 201,
                     support_nodes: 4,
                     gauss_points: 4,
                 },
-                2e-7,
+                5e-9,
             ),
             (Discretization::Fem { elements: 20 }, 1e-4),
         ] {
@@ -465,13 +467,14 @@ fn tip_body_determinant(lambda: f64, ei: f64, mu: f64, a: f64, d: f64, j: f64) -
 
 /// `Fields::Bending` (an ElastoDyn tower: no torsion columns) with a tip body: both planes of
 /// a uniform cantilever against the closed-form frequency equation, the body's fore-aft offset
-/// `d_z` acting in the flap plane only, the lowest three of each plane on FEM 100 and PIM 101
-/// within 1e-7; no twist or axial share in any mode; and the offset refused at speed.
+/// `d_z` acting in the flap plane only, the lowest three of each plane on FEM 200 and PIM 201
+/// within 1e-9 (measured: 9.3e-10 and 1.8e-13); no twist or axial share in any mode; and the
+/// offset refused at speed.
 ///
-/// The mesh is the one where both error sources are small. The dense solve through the
-/// stiffness's factor has a round-off floor of about `ε κ(K)`, which grows as the fourth
-/// power of the mesh: with this heavy body (`μ = 0.8`) the first mode is within 2e-10 on
-/// FEM 50, 2e-8 on FEM 100 and 3e-7 on FEM 200 (§11's path reaches 1e-12 on FEM 400).
+/// This heavy body (`μ = 0.8`) showed the dense solve's round-off floor, about `ε κ(K)` and
+/// growing as the fourth power of the mesh (the first mode 3e-7 off on FEM 200), before the
+/// eigenvalues were taken as their vectors' Rayleigh quotients from the energy's rows: now
+/// 4.7e-13 there.
 #[test]
 fn a_bending_only_tower_with_its_top_body_meets_the_closed_form() {
     let (edge, mu, a, dz, jyy, jzz) = (2.0, 0.8, 0.05, 0.03, 0.01, 0.004);
@@ -511,7 +514,7 @@ fn a_bending_only_tower_with_its_top_body_meets_the_closed_form() {
     };
     let flap: Vec<f64> = roots(1.0, dz, jyy);
     let lag: Vec<f64> = roots(edge, 0.0, jzz);
-    for d in [crate::common::fem(100), crate::common::pim(101)] {
+    for d in [crate::common::fem(200), crate::common::pim(201)] {
         let system = TorsionSystem::assemble(&d, &blade).unwrap();
         let modes = system.modes(0.0, 6).unwrap();
         for m in &modes {
@@ -533,7 +536,7 @@ fn a_bending_only_tower_with_its_top_body_meets_the_closed_form() {
             assert_eq!(got.len(), 3, "{d:?}: {modes:?}");
             for (g, w) in got.iter().zip(want.iter()) {
                 assert!(
-                    crate::common::relative(*g, *w) < 1e-7,
+                    crate::common::relative(*g, *w) < 1e-9,
                     "{d:?}: λ {g} against {w}"
                 );
             }
