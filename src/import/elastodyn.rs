@@ -52,66 +52,16 @@ const MAIN_NOT_MODELLED: [(&str, &str); 3] = [
 /// Reads the files into a request and the inputs it leaves out.
 pub fn import(files: ElastoDynFiles<'_>) -> Result<Imported, ImportError> {
     let blade = Lines::new("blade_file", files.blade_file);
-    let (count_line, count) = blade.number(&["NBlInpSt"])?;
-    if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
-        return Err(blade.error(
-            count_line,
-            format!("NBlInpSt must be a whole number of stations, at least 2; got {count}"),
-        ));
-    }
-    let count = count as usize;
-    let mut factors = [1.0; 3];
-    for (f, name) in factors.iter_mut().zip(ADJUSTMENTS) {
-        *f = blade.number(&[name])?.1;
-    }
-    let title = blade
-        .position("DISTRIBUTED BLADE PROPERTIES")
-        .ok_or_else(|| blade.error(0, "no DISTRIBUTED BLADE PROPERTIES section"))?;
-    let header = blade.line(
-        title + 1,
-        "the column names (BlFract StrcTwst BMassDen FlpStff EdgStff)",
+    let table = distributed(
+        &blade,
+        files.blade_file,
+        ["NBlInpSt", "DISTRIBUTED BLADE PROPERTIES"],
+        ADJUSTMENTS,
+        USED,
+        column_reason,
     )?;
-    let names: Vec<String> = header.split_whitespace().map(str::to_string).collect();
-    let index = |name: &str| names.iter().position(|n| n.eq_ignore_ascii_case(name));
-    let mut used = [0; 5];
-    for (slot, name) in used.iter_mut().zip(USED) {
-        *slot = index(name).ok_or_else(|| {
-            blade.error(
-                title + 1,
-                format!(
-                    "expected the column names, {name} among them; found {:?}",
-                    header.trim()
-                ),
-            )
-        })?;
-    }
-    let rows = blade.rows(title + 3, count, &names)?;
-    let column = |k: usize| rows.iter().map(|r| r[k]).collect::<Vec<f64>>();
-    let sections = rows
-        .iter()
-        .map(|r| BladeSection {
-            torsion: None,
-            station: r[used[0]],
-            twist: r[used[1]],
-            mass_per_length: r[used[2]] * factors[0],
-            flap_stiffness: r[used[3]] * factors[1],
-            edge_stiffness: r[used[4]] * factors[2],
-        })
-        .collect();
-    let mut not_modelled: Vec<NotModelled> = names
-        .iter()
-        .enumerate()
-        .filter(|(k, _)| !used.contains(k))
-        .map(|(k, name)| NotModelled {
-            name: name.clone(),
-            value: Value::Column(column(k)),
-            reason: column_reason(name),
-        })
-        .collect();
-    // Every other `value  Name` line of the blade file.
-    let table = title..title + 3 + count;
-    let taken: Vec<&str> = ["NBlInpSt"].into_iter().chain(ADJUSTMENTS).collect();
-    not_modelled.extend(other_inputs(files.blade_file, &taken, &table));
+    let sections = table.sections([0, 2, 3, 4], Some(1));
+    let mut not_modelled = table.not_modelled;
     let (beam, rpm) = rotor(files, &mut not_modelled)?;
     Ok(Imported {
         request: BladeRequest {
@@ -121,6 +71,105 @@ pub fn import(files: ElastoDynFiles<'_>) -> Result<Imported, ImportError> {
             bending: "both",
             root: spinmodes_model::problem::Root::Clamped.as_str(),
         },
+        not_modelled,
+    })
+}
+
+/// An ElastoDyn file's table of distributed properties, read by its column names.
+pub(crate) struct Distributed<const N: usize> {
+    /// The adjustment factors, as named.
+    pub factors: [f64; 3],
+    /// Where each used column is in a row.
+    pub used: [usize; N],
+    /// The rows, each at least as long as the header.
+    pub rows: Vec<Vec<f64>>,
+    /// The other columns, and every other `value  Name` line of the file.
+    pub not_modelled: Vec<NotModelled>,
+}
+
+impl<const N: usize> Distributed<N> {
+    /// The table's sections: the used columns `[station, mass, flap, edge]` (indices into
+    /// `used`), the three adjustment factors applied in that order, the twist from `twist`.
+    pub fn sections(&self, [x, m, f, e]: [usize; 4], twist: Option<usize>) -> Vec<BladeSection> {
+        let column = |k: usize| self.used[k];
+        self.rows
+            .iter()
+            .map(|r| BladeSection {
+                torsion: None,
+                station: r[column(x)],
+                twist: twist.map_or(0.0, |t| r[column(t)]),
+                mass_per_length: r[column(m)] * self.factors[0],
+                flap_stiffness: r[column(f)] * self.factors[1],
+                edge_stiffness: r[column(e)] * self.factors[2],
+            })
+            .collect()
+    }
+}
+
+/// Reads the table of `text` (read as `file`) after the line containing `section`:
+/// `count_name` stations (a whole number from 2 to 10,000), the `adjustments` factors, the
+/// header naming every column of `used_names` (case-insensitive), the units line, the rows;
+/// every other column is left out with `reason(name)`, every other input line as not an input.
+pub(crate) fn distributed<const N: usize>(
+    file: &Lines<'_>,
+    text: &str,
+    [count_name, section]: [&str; 2],
+    adjustments: [&str; 3],
+    used_names: [&str; N],
+    reason: fn(&str) -> &'static str,
+) -> Result<Distributed<N>, ImportError> {
+    let (count_line, count) = file.number(&[count_name])?;
+    if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
+        return Err(file.error(
+            count_line,
+            format!("{count_name} must be a whole number of stations, at least 2; got {count}"),
+        ));
+    }
+    let count = count as usize;
+    let mut factors = [1.0; 3];
+    for (f, name) in factors.iter_mut().zip(adjustments) {
+        *f = file.number(&[name])?.1;
+    }
+    let title = file
+        .position(section)
+        .ok_or_else(|| file.error(0, format!("no {section} section")))?;
+    let header = file.line(
+        title + 1,
+        &format!("the column names ({})", used_names.join(" ")),
+    )?;
+    let names: Vec<String> = header.split_whitespace().map(str::to_string).collect();
+    let mut used = [0; N];
+    for (slot, name) in used.iter_mut().zip(used_names) {
+        *slot = names
+            .iter()
+            .position(|n| n.eq_ignore_ascii_case(name))
+            .ok_or_else(|| {
+                file.error(
+                    title + 1,
+                    format!(
+                        "expected the column names, {name} among them; found {:?}",
+                        header.trim()
+                    ),
+                )
+            })?;
+    }
+    let rows = file.rows(title + 3, count, &names)?;
+    let mut not_modelled: Vec<NotModelled> = names
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !used.contains(k))
+        .map(|(k, name)| NotModelled {
+            name: name.clone(),
+            value: Value::Column(rows.iter().map(|r| r[k]).collect()),
+            reason: reason(name),
+        })
+        .collect();
+    let taken: Vec<&str> = [count_name].into_iter().chain(adjustments).collect();
+    not_modelled.extend(other_inputs(text, &taken, &(title..title + 3 + count)));
+    Ok(Distributed {
+        factors,
+        used,
+        rows,
         not_modelled,
     })
 }

@@ -25,10 +25,10 @@
 //! The tower-top frame of ElastoDyn (`x` downwind, `y` lateral, `z` up) maps to §14's by
 //! `x ← z`, `y ← −y`, `z ← x` (a rotation).
 
-use crate::import::elastodyn::{ElastoDynFiles, other_inputs};
+use crate::import::elastodyn::{ElastoDynFiles, distributed};
 use crate::import::text::Lines;
 use crate::import::{
-    BladeBeam, BladeRequest, BladeSection, BladeTipBody, ImportError, Imported, NotModelled, Value,
+    BladeBeam, BladeRequest, BladeTipBody, ImportError, Imported, NotModelled, Value,
 };
 
 /// What `POST /v1/import/elastodyn-tower` takes.
@@ -125,83 +125,28 @@ impl Piece {
 /// Reads the files into a request and the inputs it leaves out.
 pub fn import(files: TowerFiles<'_>) -> Result<Imported, ImportError> {
     let tower = Lines::new("tower_file", files.tower_file);
-    let (count_line, count) = tower.number(&["NTwInpSt"])?;
-    if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
-        return Err(tower.error(
-            count_line,
-            format!("NTwInpSt must be a whole number of stations, at least 2; got {count}"),
-        ));
-    }
-    let count = count as usize;
-    let mut factors = [1.0; 3];
-    for (f, name) in factors.iter_mut().zip(ADJUSTMENTS) {
-        *f = tower.number(&[name])?.1;
-    }
-    let title = tower
-        .position("DISTRIBUTED TOWER PROPERTIES")
-        .ok_or_else(|| tower.error(0, "no DISTRIBUTED TOWER PROPERTIES section"))?;
-    let header = tower.line(
-        title + 1,
-        "the column names (HtFract TMassDen TwFAStif TwSSStif)",
+    let table = distributed(
+        &tower,
+        files.tower_file,
+        ["NTwInpSt", "DISTRIBUTED TOWER PROPERTIES"],
+        ADJUSTMENTS,
+        USED,
+        |_| {
+            "ElastoDyn's tower has no torsion, stretching or section inertia: the tower is \
+             bent in both planes with its twist and stretching rigid"
+        },
     )?;
-    let names: Vec<String> = header.split_whitespace().map(str::to_string).collect();
-    let mut used = [0; 4];
-    for (slot, name) in used.iter_mut().zip(USED) {
-        *slot = names
+    let sections = table.sections([0, 1, 2, 3], None);
+    let shapes = ["TwFAM1Sh", "TwFAM2Sh", "TwSSM1Sh", "TwSSM2Sh"];
+    let mut not_modelled = table.not_modelled;
+    for n in &mut not_modelled {
+        if shapes
             .iter()
-            .position(|n| n.eq_ignore_ascii_case(name))
-            .ok_or_else(|| {
-                tower.error(
-                    title + 1,
-                    format!(
-                        "expected the column names, {name} among them; found {:?}",
-                        header.trim()
-                    ),
-                )
-            })?;
+            .any(|s| n.name.get(..8).is_some_and(|p| p.eq_ignore_ascii_case(s)))
+        {
+            n.reason = RECOMPUTED;
+        }
     }
-    let rows = tower.rows(title + 3, count, &names)?;
-    let sections = rows
-        .iter()
-        .map(|r| BladeSection {
-            torsion: None,
-            station: r[used[0]],
-            twist: 0.0,
-            mass_per_length: r[used[1]] * factors[0],
-            flap_stiffness: r[used[2]] * factors[1],
-            edge_stiffness: r[used[3]] * factors[2],
-        })
-        .collect();
-    let mut not_modelled: Vec<NotModelled> = names
-        .iter()
-        .enumerate()
-        .filter(|(k, _)| !used.contains(k))
-        .map(|(k, name)| NotModelled {
-            name: name.clone(),
-            value: Value::Column(rows.iter().map(|r| r[k]).collect()),
-            reason: "ElastoDyn's tower has no torsion, stretching or section inertia: the \
-                     tower is bent in both planes with its twist and stretching rigid",
-        })
-        .collect();
-    let table = title..title + 3 + count;
-    let taken: Vec<&str> = ["NTwInpSt"].into_iter().chain(ADJUSTMENTS).collect();
-    not_modelled.extend(
-        other_inputs(files.tower_file, &taken, &table)
-            .into_iter()
-            .map(|mut n| {
-                let shape = ["TwFAM1Sh", "TwFAM2Sh", "TwSSM1Sh", "TwSSM2Sh"]
-                    .iter()
-                    .any(|s| {
-                        n.name
-                            .to_ascii_lowercase()
-                            .starts_with(&s.to_ascii_lowercase())
-                    });
-                if shape {
-                    n.reason = RECOMPUTED;
-                }
-                n
-            }),
-    );
     let (length, body) = top(files, &mut not_modelled)?;
     Ok(Imported {
         request: BladeRequest {
