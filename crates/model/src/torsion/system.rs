@@ -412,21 +412,21 @@ impl TorsionSystem {
         // energy's rows: the factor's round-off (about ε κ(K), growing as the fourth power of
         // the mesh) leaves the vector accurate to first order and so the quotient to second.
         let g2 = gamma * gamma;
+        let vectors = Mat::from_fn(n, coefficients.len(), |i, m| coefficients[m][i]);
+        let (mass, centrifugal) = (&self.mass * &vectors, &self.centrifugal * &vectors);
+        let quadratic = |product: &Mat<f64>, m: usize| -> f64 {
+            (0..n).map(|i| vectors[(i, m)] * product[(i, m)]).sum()
+        };
         let mut pairs: Vec<(f64, Vec<f64>)> = coefficients
             .into_iter()
-            .map(|q| {
+            .enumerate()
+            .map(|(m, q)| {
                 let elastic: f64 = self
                     .energy
                     .iter()
                     .map(|(c, row)| c * row.iter().map(|&(i, x)| x * q[i]).sum::<f64>().powi(2))
                     .sum();
-                let quadratic = |m: &Mat<f64>| -> f64 {
-                    (0..n)
-                        .map(|i| q[i] * (0..n).map(|j| m[(i, j)] * q[j]).sum::<f64>())
-                        .sum()
-                };
-                let rayleigh =
-                    (elastic + g2 * quadratic(&self.centrifugal)) / quadratic(&self.mass);
+                let rayleigh = (elastic + g2 * quadratic(&centrifugal, m)) / quadratic(&mass, m);
                 (rayleigh, q)
             })
             .collect();
