@@ -5,8 +5,10 @@
 //! equation is second order like the stretching's. `M q̈ + (K_0 + γ² K_Ω) q = 0`, all three
 //! assembled once; each speed is one combination and a dense symmetric-definite solve,
 //! through the stiffness's factor when it is positive definite (the axial stiffness spreads
-//! the spectrum over ten orders of magnitude, and the inverted problem keeps the lowest modes
-//! accurate to round-off relative to themselves, as [`crate::coupled`] does).
+//! the spectrum over ten orders of magnitude; the inverted problem finds the lowest modes, as
+//! [`crate::coupled`] does). The factor leaves their eigenvalues about `ε κ(K)` off, so each
+//! is then its vector's Rayleigh quotient, the elastic energy summed over its rows (`K_0` is
+//! assembled from them): accurate to about `ε n²`.
 
 use faer::{Mat, Side};
 
