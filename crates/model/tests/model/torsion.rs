@@ -270,12 +270,13 @@ fn fem_and_pim_agree_with_the_strong_form_of_section_14() {
 /// A blade and its copy in other units with the same dimensionless groups (`docs/model.md`
 /// §14): lengths × 3, masses per length × 7, stiffnesses × 11 (so `EA` × 11/9, inertias per
 /// length × 63, offsets × 3, the tip body's mass × 21 and inertia × 189, a spring × 11/27)
-/// give the same `λ`, at rest and spinning.
+/// give the same `λ`, at rest and spinning; and so does the bending alone (`Fields::Bending`,
+/// a tower's table) with the top body's fore-aft offset, at rest.
 #[test]
 fn an_answer_does_not_depend_on_the_units() {
     let (s, p, q) = (3.0, 7.0, 11.0);
     let table = cases()[3].1.clone();
-    let make = |s: f64, p: f64, q: f64| {
+    let make = |s: f64, p: f64, q: f64, fields: Fields, dz: f64| {
         let sections: Vec<PhysicalSection> = table
             .iter()
             .map(|r| PhysicalSection {
@@ -296,8 +297,8 @@ fn an_answer_does_not_depend_on_the_units() {
             mass: p * s * 0.05,
             lag_offset: s * 0.01,
             axial_offset: s * 0.02,
+            flap_offset: s * dz,
             inertia: [1e-4, 2e-4, 3e-4, 1e-5, 0.0, -2e-5].map(|j| p * s.powi(3) * j),
-            ..Default::default()
         };
         let springs = [spinmodes_model::torsion::PhysicalSpring {
             station: 0.5,
@@ -311,7 +312,7 @@ fn an_answer_does_not_depend_on_the_units() {
             tip,
             springs: &springs,
             root: Root::Clamped,
-            fields: Fields::All,
+            fields,
         })
         .unwrap();
         (
@@ -319,19 +320,26 @@ fn an_answer_does_not_depend_on_the_units() {
             scales,
         )
     };
-    let (one, unit) = make(1.0, 1.0, 1.0);
-    let (other, scaled) = make(s, p, q);
-    assert!((scaled.time / unit.time - (p / q).sqrt() * s * s).abs() < 1e-12);
-    for gamma in [0.0, 3.0] {
-        let (a, b) = (one.modes(gamma, 8).unwrap(), other.modes(gamma, 8).unwrap());
-        for (x, y) in a.iter().zip(&b) {
-            assert!(
-                (x.eigenvalue - y.eigenvalue).abs() < 1e-11 * x.eigenvalue,
-                "γ {gamma}: {} against {}",
-                x.eigenvalue,
-                y.eigenvalue
-            );
-            assert_eq!(x.family(), y.family());
+    // All four fields at rest and spinning; the bending alone (a tower's table) at rest with
+    // the top body's fore-aft offset.
+    for (fields, dz, gammas) in [
+        (Fields::All, 0.0, &[0.0, 3.0][..]),
+        (Fields::Bending, 0.03, &[0.0][..]),
+    ] {
+        let (one, unit) = make(1.0, 1.0, 1.0, fields, dz);
+        let (other, scaled) = make(s, p, q, fields, dz);
+        assert!((scaled.time / unit.time - (p / q).sqrt() * s * s).abs() < 1e-12);
+        for &gamma in gammas {
+            let (a, b) = (one.modes(gamma, 8).unwrap(), other.modes(gamma, 8).unwrap());
+            for (x, y) in a.iter().zip(&b) {
+                assert!(
+                    (x.eigenvalue - y.eigenvalue).abs() < 1e-11 * x.eigenvalue,
+                    "γ {gamma}: {} against {}",
+                    x.eigenvalue,
+                    y.eigenvalue
+                );
+                assert_eq!(x.family(), y.family());
+            }
         }
     }
 }
