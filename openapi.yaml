@@ -454,7 +454,8 @@ paths:
         flap k's polynomial is TwFAMkSh, lag k's TwSSMkSh), and not_modelled: the tower file's
         damping, tuners and mode-shape coefficients, and the main file's HubIner, GenIner,
         TwrNodes and platform inertias, each with its value. A malformed file is 422 at the
-        file's field, the detail naming the line and what was expected there.
+        file's field, the detail naming the line and what was expected there; so are NTwInpSt
+        (and the blade file's NBlInpSt) outside 2 to 10,000 stations and NumBl outside 1 to 100.
       requestBody:
         required: true
         content:
