@@ -178,6 +178,18 @@ fn top(
     let or_zero = |name: &str| -> Result<f64, ImportError> {
         Ok(main.optional(&[name])?.map_or(0.0, |(_, v)| v))
     };
+    let at = |name: &str| main.find(&[name]).map_or(0, |(line, _)| line);
+    // A mass, not negative.
+    let mass = |name: &str, value: f64| -> Result<f64, ImportError> {
+        if value >= 0.0 {
+            Ok(value)
+        } else {
+            Err(main.error(
+                at(name),
+                format!("{name} must not be negative; got {value} kg"),
+            ))
+        }
+    };
     // OpenFAST's TowerBsHt, or FAST 7's rigid base TwrRBHt above the draft TwrDraft.
     let height = match main.optional(&["TowerBsHt"])? {
         Some((_, base)) => get("TowerHt")? - base,
@@ -206,12 +218,12 @@ fn top(
     let apex = [apex_along * shaft[0], 0.0, twr2shft + apex_along * shaft[2]];
     let along =
         |p: [f64; 3], s: f64, d: [f64; 3]| [p[0] + s * d[0], p[1] + s * d[1], p[2] + s * d[2]];
-    let nac_mass = get("NacMass")?;
+    let nac_mass = mass("NacMass", get("NacMass")?)?;
     let nac = [get("NacCMxn")?, get("NacCMyn")?, get("NacCMzn")?];
     let yaw_about_cm = get("NacYIner")? - nac_mass * (nac[0] * nac[0] + nac[1] * nac[1]);
     if yaw_about_cm < 0.0 {
         return Err(main.error(
-            main.find(&["NacYIner"]).map_or(0, |(l, _)| l),
+            at("NacYIner"),
             format!(
                 "NacYIner ({} kg·m²) is about the yaw axis and must be at least NacMass × \
                  (NacCMxn² + NacCMyn²) ({} kg·m²), as ElastoDyn requires",
@@ -233,15 +245,18 @@ fn top(
     let blades = get("NumBl")?;
     if !(blades >= 1.0 && blades.fract() == 0.0 && blades <= 100.0) {
         return Err(main.error(
-            0,
-            format!("NumBl must be a whole number of blades; got {blades}"),
+            at("NumBl"),
+            format!("NumBl must be a whole number of blades from 1 to 100; got {blades}"),
         ));
     }
     let blades = blades as usize;
-    let hub = Piece::point(get("HubMass")?, along(apex, or_zero("HubCM")?, shaft));
+    let hub = Piece::point(
+        mass("HubMass", get("HubMass")?)?,
+        along(apex, or_zero("HubCM")?, shaft),
+    );
     let mut blade_points = Vec::new();
     let table = &blade.request.sections;
-    // Three-point Gauss on each interval: exact for the linear mass times a quadratic.
+    // Three-point Gauss on each interval: the linear mass's integral and first moment, exact.
     let gauss = [
         (-(0.6f64).sqrt(), 5.0 / 9.0),
         (0.0, 8.0 / 9.0),
@@ -266,7 +281,8 @@ fn top(
                 blade_points.push(Piece::point(0.5 * g * span * m, along(apex, r, axis)));
             }
         }
-        let tip_mass = or_zero(&format!("TipMass({})", k + 1))?;
+        let name = format!("TipMass({})", k + 1);
+        let tip_mass = mass(&name, or_zero(&name)?)?;
         blade_points.push(Piece::point(
             tip_mass,
             along(apex, hub_radius + length, axis),
@@ -278,7 +294,7 @@ fn top(
     let blades = Piece::sum(&blade_points);
     let rna = Piece::sum(&[
         nacelle,
-        Piece::point(or_zero("YawBrMass")?, [0.0; 3]),
+        Piece::point(mass("YawBrMass", or_zero("YawBrMass")?)?, [0.0; 3]),
         hub,
         Piece::point(blades.mass, blades.at),
     ]);

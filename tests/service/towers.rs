@@ -274,6 +274,24 @@ async fn the_tower_import_and_the_fore_aft_offset_are_refused_where_they_do_not_
         "{e}"
     );
     assert!(e["detail"].as_str().unwrap().contains("TMassDen"), "{e}");
+    let mut body = nrel_tower(file);
+    body["main_file"] = json!(
+        include_str!("../../examples/decks/NRELOffshrBsline5MW_Onshore_ElastoDyn.dat")
+            .replace("     240000   NacMass", "    -240000   NacMass")
+    );
+    let (status, e) = s.post("/v1/import/elastodyn-tower", &body).await;
+    assert_eq!(
+        (status, e["pointer"].as_str()),
+        (422, Some("/main_file")),
+        "{e}"
+    );
+    assert!(
+        e["detail"]
+            .as_str()
+            .unwrap()
+            .contains("line 87: NacMass must not be negative"),
+        "{e}"
+    );
     // The fore-aft offset of a top body is modelled at rest only.
     let (_, imported) = s
         .post("/v1/import/elastodyn-tower", &nrel_tower(file))
