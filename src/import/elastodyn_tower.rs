@@ -254,14 +254,29 @@ fn top(
         mass("HubMass", get("HubMass")?)?,
         along(apex, or_zero("HubCM")?, shaft),
     );
-    let mut blade_points = Vec::new();
-    let table = &blade.request.sections;
-    // Three-point Gauss on each interval: the linear mass's integral and first moment, exact.
+    // One blade's mass and first moment about the apex along its axis: three-point Gauss on
+    // each interval, exact for the linear mass.
     let gauss = [
         (-(0.6f64).sqrt(), 5.0 / 9.0),
         (0.0, 8.0 / 9.0),
         ((0.6f64).sqrt(), 5.0 / 9.0),
     ];
+    let (mut line_mass, mut line_moment) = (0.0, 0.0);
+    for w in blade.request.sections.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let span = (b.station - a.station) * length;
+        for (x, g) in gauss {
+            let t = 0.5 * (1.0 + x);
+            let m =
+                0.5 * g * span * (a.mass_per_length + t * (b.mass_per_length - a.mass_per_length));
+            line_mass += m;
+            line_moment += m * (hub_radius + (a.station + t * (b.station - a.station)) * length);
+        }
+    }
+    // The blades as their mass at their centre (flexible bodies of their own in ElastoDyn,
+    // their lowest modes between the tower's first and second), the hub as a point (it turns
+    // freely about the shaft): neither's rotary inertia follows the top.
+    let mut blade_pieces = Vec::with_capacity(blades);
     for k in 0..blades {
         let psi = 2.0 * std::f64::consts::PI * k as f64 / blades as f64;
         let cone = or_zero(&format!("PreCone({})", k + 1))?.to_radians();
@@ -271,33 +286,24 @@ fn top(
             cone.cos() * radial[1] + cone.sin() * shaft[1],
             cone.cos() * radial[2] + cone.sin() * shaft[2],
         ];
-        for w in table.windows(2) {
-            let (a, b) = (&w[0], &w[1]);
-            let span = (b.station - a.station) * length;
-            for (x, g) in gauss {
-                let t = 0.5 * (1.0 + x);
-                let m = a.mass_per_length + t * (b.mass_per_length - a.mass_per_length);
-                let r = hub_radius + (a.station + t * (b.station - a.station)) * length;
-                blade_points.push(Piece::point(0.5 * g * span * m, along(apex, r, axis)));
-            }
-        }
         let name = format!("TipMass({})", k + 1);
         let tip_mass = mass(&name, or_zero(&name)?)?;
-        blade_points.push(Piece::point(
-            tip_mass,
-            along(apex, hub_radius + length, axis),
-        ));
+        let total = line_mass + tip_mass;
+        let centre = if total > 0.0 {
+            (line_moment + tip_mass * (hub_radius + length)) / total
+        } else {
+            0.0
+        };
+        blade_pieces.push(Piece::point(total, along(apex, centre, axis)));
     }
-    // The blades as their mass at their centre (flexible bodies of their own in ElastoDyn,
-    // their lowest modes between the tower's first and second), the hub as a point (it turns
-    // freely about the shaft): neither's rotary inertia follows the top.
-    let blades = Piece::sum(&blade_points);
-    let rna = Piece::sum(&[
+    let all_blades = Piece::sum(&blade_pieces);
+    let pieces = [
         nacelle,
         Piece::point(mass("YawBrMass", or_zero("YawBrMass")?)?, [0.0; 3]),
         hub,
-        Piece::point(blades.mass, blades.at),
-    ]);
+        Piece::point(all_blades.mass, all_blades.at),
+    ];
+    let rna = Piece::sum(&pieces);
     let j = rna.inertia;
     Ok((
         height,
