@@ -182,6 +182,13 @@ impl std::fmt::Display for ImportError {
 
 impl std::error::Error for ImportError {}
 
+/// The most stations a file's table may declare (`NBlInpSt`, `NTwInpSt`, BModes' `n_secs`);
+/// fewer than 2 is refused too. `openapi.yaml` states it (held by the contract test).
+pub const MAX_STATIONS: usize = 10_000;
+
+/// The most blades an ElastoDyn main file's `NumBl` may give the tower import.
+pub const MAX_BLADES: usize = 100;
+
 /// Why an ElastoDyn file's pitch inertias and other columns are left out: ElastoDyn gives no
 /// torsion stiffness, axial stiffness or section inertias, which the model with twist needs
 /// (`docs/model.md` §14, from a BModes deck).

@@ -309,10 +309,13 @@ fn section_table(
 ) -> Result<(Vec<BladeSection>, bool), ImportError> {
     let file = Lines::new("section_properties_file", text);
     let (count_line, count) = file.number(&["n_secs"])?;
-    if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
+    if !(count >= 2.0 && count.fract() == 0.0 && count <= crate::import::MAX_STATIONS as f64) {
         return Err(file.error(
             count_line,
-            format!("n_secs must be a whole number of sections, at least 2; got {count}"),
+            format!(
+                "n_secs must be a whole number of sections from 2 to {}; got {count}",
+                crate::import::MAX_STATIONS
+            ),
         ));
     }
     let header_line = file.position("sec_loc").ok_or_else(|| {

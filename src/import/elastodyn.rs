@@ -6,8 +6,8 @@
 
 use crate::import::text::{Lines, parse};
 use crate::import::{
-    BladeBeam, BladeRequest, BladeSection, ImportError, Imported, NO_TORSION, NOT_AN_INPUT,
-    NotModelled, Value,
+    BladeBeam, BladeRequest, BladeSection, ImportError, Imported, MAX_STATIONS, NO_TORSION,
+    NOT_AN_INPUT, NotModelled, Value,
 };
 
 /// What `POST /v1/import/elastodyn` takes.
@@ -119,10 +119,13 @@ pub(crate) fn distributed<const N: usize>(
     reason: fn(&str) -> &'static str,
 ) -> Result<Distributed<N>, ImportError> {
     let (count_line, count) = file.number(&[count_name])?;
-    if !(count >= 2.0 && count.fract() == 0.0 && count <= 10_000.0) {
+    if !(count >= 2.0 && count.fract() == 0.0 && count <= MAX_STATIONS as f64) {
         return Err(file.error(
             count_line,
-            format!("{count_name} must be a whole number of stations, at least 2; got {count}"),
+            format!(
+                "{count_name} must be a whole number of stations from 2 to {MAX_STATIONS}; got \
+                 {count}"
+            ),
         ));
     }
     let count = count as usize;

@@ -243,10 +243,13 @@ fn top(
     })?;
     let (hub_radius, length) = (blade.request.beam.hub_radius, blade.request.beam.length);
     let blades = get("NumBl")?;
-    if !(blades >= 1.0 && blades.fract() == 0.0 && blades <= 100.0) {
+    if !(blades >= 1.0 && blades.fract() == 0.0 && blades <= crate::import::MAX_BLADES as f64) {
         return Err(main.error(
             at("NumBl"),
-            format!("NumBl must be a whole number of blades from 1 to 100; got {blades}"),
+            format!(
+                "NumBl must be a whole number of blades from 1 to {}; got {blades}",
+                crate::import::MAX_BLADES
+            ),
         ));
     }
     let blades = blades as usize;

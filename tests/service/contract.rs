@@ -925,3 +925,30 @@ async fn every_route_is_in_the_spec_and_answers_it() {
     let spec_speeds = &spec["components"]["schemas"]["SpeedList"]["maxItems"];
     assert_eq!(spec_speeds, &methods["limits"]["max_speeds"]);
 }
+
+/// The file readers' bounds (`spinmodes::import::MAX_STATIONS`, `MAX_BLADES`) are the ones
+/// `openapi.yaml` states for the tower import.
+#[test]
+fn the_import_bounds_are_the_ones_the_spec_states() {
+    let spec = spec();
+    let text = spec["paths"]["/v1/import/elastodyn-tower"]["post"]["description"]
+        .as_str()
+        .unwrap()
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    let thousands = |n: usize| {
+        let s = n.to_string();
+        let (head, tail) = s.split_at(s.len() - 3);
+        format!("{head},{tail}")
+    };
+    for stated in [
+        format!(
+            "outside 2 to {} stations",
+            thousands(spinmodes::import::MAX_STATIONS)
+        ),
+        format!("NumBl outside 1 to {}", spinmodes::import::MAX_BLADES),
+    ] {
+        assert!(text.contains(&stated), "{stated:?} not in {text:?}");
+    }
+}
