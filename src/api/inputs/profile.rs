@@ -99,15 +99,8 @@ pub fn torsion_rows(
                 positive(&at(field), v)
             }
         };
-        let required = |field: &str, v: Option<f64>| -> Result<f64, ApiError> {
-            v.ok_or_else(|| ApiError::invalid(at(field), "is required"))
-        };
+        let base = bending_section(i, s, "is required")?;
         rows.push(spinmodes_model::torsion::PhysicalSection {
-            station: required("station", *s.station)?,
-            twist: s.twist.unwrap_or(0.0),
-            mass_per_length: required("mass_per_length", *s.mass_per_length)?,
-            flap_stiffness: required("flap_stiffness", *s.flap_stiffness)?,
-            edge_stiffness: required("edge_stiffness", *s.edge_stiffness)?,
             torsion_stiffness: need("torsion_stiffness", gj, false)?,
             axial_stiffness: need("axial_stiffness", ea, false)?,
             flap_inertia: need("flap_inertia", jf, true)?,
@@ -117,6 +110,7 @@ pub fn torsion_rows(
                 &at("tension_centre_offset"),
                 tc.unwrap_or(0.0),
             )?,
+            ..base
         });
         if rows[i].flap_inertia + rows[i].edge_inertia <= 0.0 {
             return Err(ApiError::invalid(
@@ -139,25 +133,34 @@ pub fn bending_rows(
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            let required = |field: &str, v: Option<f64>| -> Result<f64, ApiError> {
-                v.ok_or_else(|| {
-                    ApiError::invalid(
-                        format!("/sections/{i}/{field}"),
-                        "is required with beam.tip_body or beam.springs (both planes of a \
-                         physical table, docs/model.md §14)",
-                    )
-                })
-            };
-            Ok(spinmodes_model::torsion::PhysicalSection {
-                station: required("station", *s.station)?,
-                twist: s.twist.unwrap_or(0.0),
-                mass_per_length: required("mass_per_length", *s.mass_per_length)?,
-                flap_stiffness: required("flap_stiffness", *s.flap_stiffness)?,
-                edge_stiffness: required("edge_stiffness", *s.edge_stiffness)?,
-                ..Default::default()
-            })
+            bending_section(
+                i,
+                s,
+                "is required with beam.tip_body or beam.springs (both planes of a physical \
+                 table, docs/model.md §14)",
+            )
         })
         .collect()
+}
+
+/// Row `i`'s station, twist, mass and both bending stiffnesses as a §14 section (the other
+/// columns 0), each required with `why`.
+fn bending_section(
+    i: usize,
+    s: &SectionInput,
+    why: &str,
+) -> Result<spinmodes_model::torsion::PhysicalSection, ApiError> {
+    let required = |field: &str, v: Option<f64>| -> Result<f64, ApiError> {
+        v.ok_or_else(|| ApiError::invalid(format!("/sections/{i}/{field}"), why))
+    };
+    Ok(spinmodes_model::torsion::PhysicalSection {
+        station: required("station", *s.station)?,
+        twist: s.twist.unwrap_or(0.0),
+        mass_per_length: required("mass_per_length", *s.mass_per_length)?,
+        flap_stiffness: required("flap_stiffness", *s.flap_stiffness)?,
+        edge_stiffness: required("edge_stiffness", *s.edge_stiffness)?,
+        ..Default::default()
+    })
 }
 
 /// One station of a dimensionless table (values relative to the root's).
